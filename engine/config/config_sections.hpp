@@ -1,0 +1,38 @@
+// The `medium:` and `interaction:` sections, shared by `claydem pair` and `claydem run`
+// (SPEC 12). Keys, units and defaults are listed in docs/input-reference.md.
+//
+// medium:
+//   temperature: 293 K              concentration: 0.16 mol/L     valence: 1
+//   relative_permittivity: 80.1      surface_potential: 200 mV     hamaker: 1e-19 J
+//   debye_convention: si | paper_eq3
+// interaction:
+//   integration: exact | bands       bands: 8                      cutoff: 10 nm
+//   mechanical_gap: 0.9 nm           vdw_switch_angle: 73 deg
+//   skip_dl_above: 10 deg            (absent: never skip)
+//   skip_vdw_between: [10 deg, 80 deg]  (absent: never skip)
+//   parallel_tolerance: 0.5 deg
+//   contact:
+//     modulus: 10 MPa   normal_stiffness: 60 N/m (overrides modulus)   stiffness_ratio: 2
+//     friction: 0.5     rolling_friction: 0.15
+//     radius: equal_volume_sphere | half_thickness | equal_area_disc
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include "engine/config/yaml_diagnostics.hpp"
+#include "physics/medium.hpp"
+#include "physics/pair_interaction.hpp"
+
+namespace claydem::engine {
+
+// Reads `node` (may be undefined: all defaults) into the params; reports problems to
+// `diagnostics` under the key path `path` ("medium", "interaction").
+physics::MediumParams readMedium(const YAML::Node& node, const std::string& path, Diagnostics& diagnostics);
+physics::InteractionParams readInteraction(const YAML::Node& node, const std::string& path,
+                                           Diagnostics& diagnostics);
+
+// The resolved sections with every default and unit, for the run folder's record.
+YAML::Node describeMedium(const physics::MediumParams& params);
+YAML::Node describeInteraction(const physics::InteractionParams& params);
+
+}  // namespace claydem::engine

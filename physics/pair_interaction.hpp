@@ -1,0 +1,79 @@
+// The total interaction between two platelets (SPEC 3-8): double-layer repulsion and van
+// der Waals attraction over the facing facets' overlap, the edge-to-face van der Waals
+// cuboid at large angles, the range limits and the mechanical cut-off gap, and the normal
+// part of the mechanical contact. This is the one seam where interaction laws are composed.
+//
+// Every part returns a Wrench (force on platelet 1 and its moment about a stated reference
+// point); platelet 2 receives the opposite force along the same line of action, so linear
+// and angular momentum balance to round-off.
+#pragma once
+
+#include "geometry/bullet_hull.hpp"
+#include "geometry/prism.hpp"
+#include "geometry/types.hpp"
+#include "physics/laws/rolling_contact.hpp"
+#include "physics/medium.hpp"
+
+namespace claydem::physics {
+
+enum class Integration {
+  Exact,  // the N_x -> infinity limit of the band scheme, closed forms per piece (default)
+  Bands,  // the paper's N_x equal bands (paper Eq. 1, 9)
+};
+const char* toString(Integration integration);
+
+struct InteractionParams {
+  Integration integration = Integration::Exact;
+  int bands = 8;                      // N_x for Integration::Bands (paper: 8), 1..4096
+  double cutoff = 10.0;               // no DLVO force beyond this net distance [nm]
+  double mechanicalGap = 0.9;         // d_m [nm] (paper Table 1: 0.9 nm; Fig. 9: 1.0 nm)
+  double vdwSwitchAngle = 73.0 * 0.017453292519943295;  // cuboid scheme above this theta [rad]
+  double skipDoubleLayerAbove = -1;   // skip DL for theta above this [rad]; < 0: never (default)
+  double skipVdwFrom = -1;            // skip vdW for theta in [from, to] [rad]; < 0: never
+  double skipVdwTo = -1;
+  double parallelTolerance = 0.5 * 0.017453292519943295;  // below this theta the contact uses
+                                      // the mid-plane normal and the centroid of I [rad]
+  // Mechanical contact: K_n from the modulus (or given directly), SPEC 8.
+  double contactModulus = 10.0;       // E [MPa] (Table 1: 10 MPa)
+  double normalStiffness = 0;         // K_n [pN/nm]; > 0 overrides the modulus (Fig. 9: 60 N/m)
+  double stiffnessRatio = 2.0;        // xi_k = K_n / K_s (Table 1: 2.0)
+  double friction = 0.5;              // mu (Table 1)
+  double rollingFriction = 0.15;      // mu_r (Table 1)
+  ContactRadius contactRadius = ContactRadius::EqualVolumeSphere;
+};
+
+// A force on platelet 1 and its moment about `reference`.
+struct Wrench {
+  Vec3 force = Vec3::Zero();      // [pN]
+  Vec3 moment = Vec3::Zero();     // about `reference` [pN nm]
+  Vec3 reference = Vec3::Zero();  // world point [nm]
+
+  // Moment of this wrench about another point.
+  Vec3 momentAbout(const Vec3& point) const { return moment + (reference - point).cross(force); }
+};
+
+struct PlacedPrism {
+  const geometry::Prism* prism = nullptr;
+  Pose pose;
+};
+
+struct PairForces {
+  Wrench doubleLayer, vanDerWaals, mechanical;  // parts, each on platelet 1
+  double theta = 0;           // acute angle between the normals [rad]
+  double netDistance = 0;     // d_n [nm] (negative: overlap)
+  bool vdwCuboid = false;     // the large-angle scheme was used
+  // Totals: force on each platelet and torque about its own centroid.
+  Vec3 force1 = Vec3::Zero(), torque1 = Vec3::Zero();
+  Vec3 force2 = Vec3::Zero(), torque2 = Vec3::Zero();
+};
+
+// Contact parameters of a pair from the interaction settings and the two prisms (Eq. 16).
+ContactParams pairContactParams(const InteractionParams& params, const geometry::Prism& prism1,
+                                const geometry::Prism& prism2);
+
+// A static snapshot (SPEC 12): DLVO parts plus the normal contact force K_n (d_m - d_n) n_c.
+PairForces evaluatePairStatic(const PlacedPrism& platelet1, const PlacedPrism& platelet2,
+                              const geometry::ClosestPoints& closest, const Medium& medium,
+                              const InteractionParams& params);
+
+}  // namespace claydem::physics

@@ -1,0 +1,18 @@
+# Unit tests mirror the library tree (tests/unit/{geometry,physics,engine}).
+# Each *_test.cpp is its own executable so that one failing kernel is named by ctest.
+include(GoogleTest)
+file(GLOB_RECURSE CLAYDEM_TEST_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
+foreach(src IN LISTS CLAYDEM_TEST_SOURCES)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE claydem_engine GTest::gtest GTest::gtest_main claydem_flags)
+  target_compile_definitions(${name} PRIVATE
+    CLAYDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    CLAYDEM_CLI_PATH="$<TARGET_FILE:claydem>")
+  if(name MATCHES "^cli_")
+    add_dependencies(${name} claydem)  # these tests run the command line
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endforeach()
