@@ -8,6 +8,7 @@ add_library(claydem_geometry
   pair_frame.cpp
   bands.cpp
   bullet_hull.cpp
+  prism_distance.cpp
 )
 target_include_directories(claydem_geometry PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(claydem_geometry PUBLIC Eigen3::Eigen claydem_flags PRIVATE PkgConfig::BULLET)

@@ -15,14 +15,16 @@ namespace claydem::geometry {
 
 // Closest points between two placed convex solids.
 struct ClosestPoints {
-  double distance = 0;               // signed: > 0 gap, < 0 penetration depth [nm]
-  Vec3 pointOn1 = Vec3::Zero();      // world frame [nm]
-  Vec3 pointOn2 = Vec3::Zero();      // world frame [nm]
-  Vec3 normal = Vec3::UnitZ();       // unit, from body 2 towards body 1
-  bool valid = false;                // false if GJK/EPA failed (never silently wrong)
+  double distance = 0;           // signed: > 0 gap, < 0 penetration depth [nm]
+  Vec3 pointOn1 = Vec3::Zero();  // world frame [nm]
+  Vec3 pointOn2 = Vec3::Zero();  // world frame [nm]
+  Vec3 normal = Vec3::UnitZ();   // unit, from body 2 towards body 1
+  bool valid = false;            // false if GJK/EPA failed (never silently wrong)
 };
 
-// One convex hull per platelet template, shared by every body of that template.
+// One convex hull per platelet template, shared by every body of that template. Built
+// with a collision margin of exactly zero, so distances are those of the prisms themselves
+// (bullet_hull.cpp). Keeps a pointer to the prism, which must outlive the hull.
 class ConvexHull {
  public:
   explicit ConvexHull(const Prism& prism);
@@ -42,7 +44,9 @@ class ConvexHull {
 };
 
 // GJK distance, or EPA penetration when the solids overlap. Thread-safe: every call uses
-// its own Bullet solver objects.
+// its own Bullet solver objects. Every answer is checked (distance against the slab
+// separation along the normal, points on the solids); a failed check is retried with the
+// bodies swapped, then reported as valid = false.
 ClosestPoints closestPoints(const ConvexHull& hull1, const Pose& pose1, const ConvexHull& hull2,
                             const Pose& pose2);
 

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "physics/poisson_boltzmann.hpp"
+#include "physics/units.hpp"
 
 namespace claydem::physics {
 
@@ -20,12 +21,12 @@ const char* toString(DebyeConvention convention);
 // Parameters in internal units (physics/units.hpp). Defaults: the paper's Table 1 with
 // n = 0.16 mol/L.
 struct MediumParams {
-  double temperature = 293.0;           // T [K]
-  double ionDensity = 0.0;              // n, number density of each ion species [1/nm^3]; set from mol/L
-  double valence = 1.0;                 // v, dimensionless
-  double relativePermittivity = 80.1;   // eps, dimensionless
-  double surfacePotential = 0.2;        // psi0 [V] (kept in volts, SPEC 1 / units.hpp)
-  double hamaker = 100.0;               // A [zJ] (1e-19 J)
+  double temperature = 293.0;                                  // T [K]
+  double ionDensity = units::ionDensityFromMolPerLitre(0.16);  // n of each ion species [1/nm^3]
+  double valence = 1.0;                                        // v, dimensionless
+  double relativePermittivity = 80.1;                          // eps, dimensionless
+  double surfacePotential = 0.2;  // psi0 [V] (kept in volts, SPEC 1 / units.hpp)
+  double hamaker = 100.0;         // A [zJ] (1e-19 J)
   DebyeConvention debyeConvention = DebyeConvention::Si;
 
   static MediumParams paperTable1(double molPerLitre = 0.16);
@@ -38,14 +39,14 @@ class Medium {
   explicit Medium(const MediumParams& params);
 
   const MediumParams& params() const { return params_; }
-  double kT() const { return kT_; }                       // [zJ]
-  double debyeKappa() const { return kappa_; }            // kappa per the chosen convention [1/nm]
-  double debyeLength() const { return 1.0 / kappa_; }     // [nm]
-  double debyeKappaSi() const { return kappaSi_; }        // [1/nm]
-  double debyeKappaPaperEq3() const { return kappaEq3_; } // [1/nm]
-  double phi0() const { return phi0_; }                   // v e psi0 / (k T): 7.92 for 200 mV, 293 K
-  double pressureScale() const { return pressureScale_; } // 2 n k T [MPa = pN/nm^2]
-  double concentrationMolPerLitre() const;                // n back in mol/L, for reporting
+  double kT() const { return kT_; }                        // [zJ]
+  double debyeKappa() const { return kappa_; }             // kappa per the chosen convention [1/nm]
+  double debyeLength() const { return 1.0 / kappa_; }      // [nm]
+  double debyeKappaSi() const { return kappaSi_; }         // [1/nm]
+  double debyeKappaPaperEq3() const { return kappaEq3_; }  // [1/nm]
+  double phi0() const { return phi0_; }  // v e psi0 / (k T): 7.92 for 200 mV, 293 K
+  double pressureScale() const { return pressureScale_; }  // 2 n k T [MPa = pN/nm^2]
+  double concentrationMolPerLitre() const;                 // n back in mol/L, for reporting
   const PoissonBoltzmannTable& poissonBoltzmann() const { return *table_; }
 
  private:

@@ -13,6 +13,7 @@
 #include "geometry/types.hpp"
 #include "physics/laws/rolling_contact.hpp"
 #include "physics/medium.hpp"
+#include "physics/wrench.hpp"
 
 namespace claydem::physics {
 
@@ -40,16 +41,6 @@ struct InteractionParams {
   double friction = 0.5;              // mu (Table 1)
   double rollingFriction = 0.15;      // mu_r (Table 1)
   ContactRadius contactRadius = ContactRadius::EqualVolumeSphere;
-};
-
-// A force on platelet 1 and its moment about `reference`.
-struct Wrench {
-  Vec3 force = Vec3::Zero();      // [pN]
-  Vec3 moment = Vec3::Zero();     // about `reference` [pN nm]
-  Vec3 reference = Vec3::Zero();  // world point [nm]
-
-  // Moment of this wrench about another point.
-  Vec3 momentAbout(const Vec3& point) const { return moment + (reference - point).cross(force); }
 };
 
 struct PlacedPrism {

@@ -1,4 +1,5 @@
 add_executable(claydem cli/main.cpp cli/pair_command.cpp)
+target_include_directories(claydem PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(claydem PRIVATE claydem_engine claydem_flags)
 
 if(CLAYDEM_BUILD_BENCH)

@@ -8,8 +8,8 @@
 // interaction:
 //   integration: exact | bands       bands: 8                      cutoff: 10 nm
 //   mechanical_gap: 0.9 nm           vdw_switch_angle: 73 deg
-//   skip_dl_above: 10 deg            (absent: never skip)
-//   skip_vdw_between: [10 deg, 80 deg]  (absent: never skip)
+//   skip_dl_above: 10 deg            (absent or `never`: never skip)
+//   skip_vdw_between: [10 deg, 80 deg]  (absent or `never`: never skip)
 //   parallel_tolerance: 0.5 deg
 //   contact:
 //     modulus: 10 MPa   normal_stiffness: 60 N/m (overrides modulus)   stiffness_ratio: 2

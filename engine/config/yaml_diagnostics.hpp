@@ -21,11 +21,11 @@
 namespace claydem::engine {
 
 struct Diagnostic {
-  int line = 0;    // 1-based, 0 if unknown
-  int column = 0;  // 1-based, 0 if unknown
-  std::string keyPath;  // "interaction.contact.modulus"
-  std::string message;  // "must be > 0, got \"-3 MPa\""
-  std::string expected; // "a pressure, e.g. \"10 MPa\"" (may be empty)
+  int line = 0;          // 1-based, 0 if unknown
+  int column = 0;        // 1-based, 0 if unknown
+  std::string keyPath;   // "interaction.contact.modulus"
+  std::string message;   // "must be > 0, got \"-3 MPa\""
+  std::string expected;  // "a pressure, e.g. \"10 MPa\"" (may be empty)
 };
 
 // Collects diagnostics for one file and reads typed values from yaml-cpp nodes.
@@ -45,28 +45,56 @@ class Diagnostics {
   std::string format() const;
 
   // Reports every key of `map` that is not in `known`, naming the nearest known key
-  // ("did you mean 'thickness'?"). Reports a node that is not a map.
+  // ("did you mean 'thickness'?"), and duplicate keys. Reports a node that is not a map;
+  // an absent or empty node (an omitted section) is accepted. Returns true if all is well.
   bool checkKeys(const YAML::Node& map, const std::string& path,
                  std::initializer_list<std::string_view> known);
 
   // Typed readers: return nullopt (after recording a diagnostic) when the value is
   // malformed; return `fallback` when the key is absent. Quantities are returned in
   // internal units; bareUnitFactor as in physics::parseQuantity.
-  std::optional<double> quantity(const YAML::Node& map, std::string_view key, const std::string& path,
-                                 physics::Dimension dimension, std::optional<double> fallback,
-                                 double bareUnitFactor = 0.0);
+  std::optional<double> quantity(const YAML::Node& map, std::string_view key,
+                                 const std::string& path, physics::Dimension dimension,
+                                 std::optional<double> fallback, double bareUnitFactor = 0.0);
   std::optional<double> number(const YAML::Node& map, std::string_view key, const std::string& path,
                                std::optional<double> fallback);
-  std::optional<long long> integer(const YAML::Node& map, std::string_view key, const std::string& path,
-                                   std::optional<long long> fallback);
-  std::optional<std::string> choice(const YAML::Node& map, std::string_view key, const std::string& path,
+  std::optional<long long> integer(const YAML::Node& map, std::string_view key,
+                                   const std::string& path, std::optional<long long> fallback);
+  std::optional<std::string> choice(const YAML::Node& map, std::string_view key,
+                                    const std::string& path,
                                     std::initializer_list<std::string_view> allowed,
                                     std::optional<std::string> fallback);
 
+  // Parses one node (a list element, a range bound) as a quantity; records a diagnostic
+  // under `keyPath` and returns nullopt if it is not a valid scalar quantity.
+  std::optional<double> quantityOf(const YAML::Node& node, const std::string& keyPath,
+                                   physics::Dimension dimension, double bareUnitFactor = 0.0);
+  // Records "missing required key 'KEY'" at the position of `map` (nothing if `map` is
+  // defined but not a map: checkKeys reports that node).
+  void missing(const YAML::Node& map, std::string_view key, const std::string& path,
+               std::string expected = {});
+  // Records "REQUIREMENT, got \"TEXT\"" at the value of `key` in `map`, e.g.
+  // rejectValue(contact, "modulus", "interaction.contact", "must be > 0", ...) gives
+  // interaction.contact.modulus: must be > 0, got "-3 MPa" (expected ...).
+  void rejectValue(const YAML::Node& map, std::string_view key, const std::string& path,
+                   std::string_view requirement, std::string expected = {});
+  // The same for a node with its full key path.
+  void rejectNode(const YAML::Node& node, std::string keyPath, std::string_view requirement,
+                  std::string expected = {});
+
  private:
+  YAML::Node scalarValue(const YAML::Node& map, std::string_view key, const std::string& path,
+                         const std::string& expected);
+
   std::string file_;
   std::vector<Diagnostic> items_;
 };
+
+// The value of `key` in `map`, or an undefined node if the key is absent or `map` is not a
+// map. Never inserts (unlike yaml-cpp's non-const operator[]) and never throws.
+YAML::Node findKey(const YAML::Node& map, std::string_view key);
+// "path.key", or "key" at the top level (empty path).
+std::string joinKeyPath(const std::string& path, std::string_view key);
 
 // Levenshtein distance; used to suggest the nearest known key.
 int editDistance(std::string_view a, std::string_view b);

@@ -1,1 +1,79 @@
-// (being written)
+#include "physics/laws/double_layer.hpp"
+
+#include <algorithm>
+
+#include "physics/ladder_integral.hpp"
+#include "physics/laws/separation_floor.hpp"
+
+namespace claydem::physics {
+
+double DoubleLayerLadder::value(int level, double h) const {
+  const double zeta = std::max(0.0, halfKappa_ * h);
+  double scale = pressureScale_;
+  for (int k = 0; k < level; ++k) scale *= lengthScale_;
+  return scale * table_->tails(zeta)[level];
+}
+
+double DoubleLayerLadder::smoothLength(double h) const {
+  return lengthScale_ * table_->smoothScale(std::max(0.0, halfKappa_ * h));
+}
+
+double DoubleLayerLadder::pressure(double h) const {
+  return pressureScale_ * table_->excessPressure(std::max(0.0, halfKappa_ * h));
+}
+
+namespace {
+
+// A force density along z acting on mid-plane points: from the integrals
+// F = int p dA, Mx = int x p dA, My = int y p dA (local coordinates about the origin)
+// the force is F z and the moment about the origin (x X + y Y) x z F = My X - Mx Y.
+Wrench midPlaneWrench(const geometry::PairFrame& frame, double force, double momentX,
+                      double momentY) {
+  Wrench w;
+  w.reference = frame.origin;
+  w.force = force * frame.z;
+  w.moment = momentY * frame.x - momentX * frame.y;
+  return w;
+}
+
+}  // namespace
+
+Wrench doubleLayerExact(const geometry::PairFrame& frame, const geometry::ChordPieces& pieces,
+                        const DoubleLayerLadder& ladder, double shift) {
+  double force = 0, momentX = 0, momentY = 0;
+  for (int q = 0; q < pieces.size; ++q) {
+    const geometry::ChordPiece& piece = pieces.pieces[q];
+    const double d = piece.width();
+    // Along the piece, u = x - xa in [0, d]: h = h(xa) + shift + hSlope u.
+    const SeparationSegment h = floorSegment(frame.gapAt(piece.xa) + shift, frame.hSlope, d);
+    const auto m = segmentMoments<2>(ladder, 0, h.start, h.slope, d);
+    // Chord l(u) = l0 + ls u; x l = xa l0 + (l0 + xa ls) u + ls u^2;
+    // y-moment density (y_hi^2 - y_lo^2)/2 = q0 + q1 u + q2 u^2.
+    const double sl = (piece.loB - piece.loA) / d;
+    const double sh = (piece.hiB - piece.hiA) / d;
+    const double l0 = piece.hiA - piece.loA;
+    const double ls = sh - sl;
+    const double q0 = 0.5 * (piece.hiA * piece.hiA - piece.loA * piece.loA);
+    const double q1 = piece.hiA * sh - piece.loA * sl;
+    const double q2 = 0.5 * (sh * sh - sl * sl);
+    force += l0 * m[0] + ls * m[1];
+    momentX += piece.xa * l0 * m[0] + (l0 + piece.xa * ls) * m[1] + ls * m[2];
+    momentY += q0 * m[0] + q1 * m[1] + q2 * m[2];
+  }
+  return midPlaneWrench(frame, force, momentX, momentY);
+}
+
+Wrench doubleLayerBands(const geometry::PairFrame& frame, const geometry::ChordPieces& pieces,
+                        int bands, const DoubleLayerLadder& ladder, double shift) {
+  double force = 0, momentX = 0, momentY = 0;
+  geometry::forEachBand(pieces, bands, [&](const geometry::Band& band) {
+    // Eq. 1: F_i = 2 n k T a_i [cosh phi_m(kappa h_i / 2) - 1], h_i at the band centroid.
+    const double f = band.area * ladder.pressure(std::max(frame.gapAt(band.cx) + shift, kMinSeparation));
+    force += f;
+    momentX += f * band.cx;
+    momentY += f * band.cy;
+  });
+  return midPlaneWrench(frame, force, momentX, momentY);
+}
+
+}  // namespace claydem::physics

@@ -1,1 +1,98 @@
-// (being written)
+#include "physics/laws/van_der_waals_midplane.hpp"
+
+#include <algorithm>
+
+#include "physics/ladder_integral.hpp"
+#include "physics/laws/separation_floor.hpp"
+
+namespace claydem::physics {
+
+namespace {
+
+// Distance-from-plane-2 profile of platelet 1's facing facet along a mid-plane segment:
+// D(u) = start + slope u for u = x - xa in [0, width].
+struct DistanceProfile {
+  double start = 0;
+  double slope = 0;
+};
+
+DistanceProfile facetDistance(const geometry::PairFrame& frame, double xa, double width,
+                              double shift) {
+  const double c = frame.cosHalf;
+  const SeparationSegment s = floorSegment(c * frame.gapAt(xa) + shift, c * frame.hSlope, width);
+  return {s.start, s.slope};
+}
+
+}  // namespace
+
+Wrench vanDerWaalsExact(const geometry::PairFrame& frame, const geometry::ChordPieces& pieces,
+                        const VanDerWaalsSlabLadder& ladder, double thickness1, double shift) {
+  const double c = frame.cosHalf;
+  const double t1 = thickness1;
+  double force = 0;                     // integral of l Phi dx
+  double mx = 0, my = 0, mz = 0;        // integral of (r - origin) f dV in local axes
+  for (int q = 0; q < pieces.size; ++q) {
+    const geometry::ChordPiece& piece = pieces.pieces[q];
+    const double d = piece.width();
+    const DistanceProfile D = facetDistance(frame, piece.xa, d, shift);
+    const auto near1 = segmentMoments<2>(ladder, 1, D.start, D.slope, d);        // T_1(D)
+    const auto far1 = segmentMoments<2>(ladder, 1, D.start + t1, D.slope, d);    // T_1(D + t1)
+    const auto near2 = segmentMoments<1>(ladder, 2, D.start, D.slope, d);        // T_2(D)
+    const auto far2 = segmentMoments<1>(ladder, 2, D.start + t1, D.slope, d);    // T_2(D + t1)
+    std::array<double, 3> phi;
+    for (int j = 0; j < 3; ++j) phi[j] = (near1[j] - far1[j]) / c;
+
+    const double sl = (piece.loB - piece.loA) / d;
+    const double sh = (piece.hiB - piece.hiA) / d;
+    const double l0 = piece.hiA - piece.loA;
+    const double ls = sh - sl;
+    const double q0 = 0.5 * (piece.hiA * piece.hiA - piece.loA * piece.loA);
+    const double q1 = piece.hiA * sh - piece.loA * sl;
+    const double q2 = 0.5 * (sh * sh - sl * sl);
+    force += l0 * phi[0] + ls * phi[1];
+    mx += piece.xa * l0 * phi[0] + (l0 + piece.xa * ls) * phi[1] + ls * phi[2];
+    my += q0 * phi[0] + q1 * phi[1] + q2 * phi[2];
+    // Height along z: on the z-line, s = s1 + (D' - D) / c for distance D' in [D, D + t1],
+    // with s1(u) = h(x)/2 the facing facet's height; so
+    // int s f ds = s1 Phi + [T_2(D) - T_2(D + t1) - t1 T_1(D + t1)] / c^2.
+    const double s1a = 0.5 * frame.gapAt(piece.xa);
+    const double s1s = 0.5 * frame.hSlope;
+    mz += l0 * s1a * phi[0] + (l0 * s1s + ls * s1a) * phi[1] + ls * s1s * phi[2];
+    mz += (l0 * (near2[0] - far2[0] - t1 * far1[0]) + ls * (near2[1] - far2[1] - t1 * far1[1])) /
+          (c * c);
+  }
+  Wrench w;
+  w.reference = frame.origin;
+  w.force = -force * frame.n2;
+  const Vec3 firstMoment = mx * frame.x + my * frame.y + mz * frame.z;
+  w.moment = -firstMoment.cross(frame.n2);
+  return w;
+}
+
+Wrench vanDerWaalsBands(const geometry::PairFrame& frame, const geometry::ChordPieces& pieces,
+                        int bands, const VanDerWaalsSlabLadder& ladder, double thickness1,
+                        double shift) {
+  const double c = frame.cosHalf;
+  const double t1 = thickness1;
+  Wrench w;
+  w.reference = frame.origin;
+  Vec3 moment = Vec3::Zero();
+  double total = 0;
+  geometry::forEachBand(pieces, bands, [&](const geometry::Band& band) {
+    const double width = band.width();
+    const DistanceProfile D = facetDistance(frame, band.xa, width, shift);
+    const double near1 = segmentMoments<0>(ladder, 1, D.start, D.slope, width)[0];
+    const double far1 = segmentMoments<0>(ladder, 1, D.start + t1, D.slope, width)[0];
+    const double f = band.meanChord() * (near1 - far1) / c;
+    // Band centre: above (x_i, y_i), halfway between platelet 1's facet planes (Eq. 11).
+    const double height = 0.5 * frame.gapAt(band.cx) + 0.5 * t1 / c;
+    const Vec3 arm = band.cx * frame.x + band.cy * frame.y + height * frame.z;
+    total += f;
+    moment += f * arm;
+  });
+  w.force = -total * frame.n2;
+  w.moment = -moment.cross(frame.n2);
+  return w;
+}
+
+}  // namespace claydem::physics

@@ -1,1 +1,45 @@
-// (being written)
+// claydem: discrete-element simulation of clay platelets (see README.md).
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "tools/cli/commands.hpp"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: claydem <command> [options]\n"
+    "\n"
+    "commands:\n"
+    "  pair PAIR.yaml --out DIR [--threads N]\n"
+    "        sweep a two-platelet configuration over angle and gap; writes DIR/pair.csv\n"
+    "        (forces and torques, SI) and DIR/resolved.yaml (every parameter with its unit)\n"
+    "\n"
+    "options:\n"
+    "  -h, --help     show this help\n"
+    "  --version      print the version\n"
+    "\n"
+    "Exit status: 0 success, 1 runtime failure, 2 bad input (nothing written).\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty()) {
+    std::fputs(kUsage, stderr);
+    return claydem::cli::kExitBadInput;
+  }
+  const std::string command = args.front();
+  if (command == "-h" || command == "--help" || command == "help") {
+    std::fputs(kUsage, stdout);
+    return claydem::cli::kExitOk;
+  }
+  if (command == "--version") {
+    std::printf("claydem %s\n", CLAYDEM_VERSION);
+    return claydem::cli::kExitOk;
+  }
+  args.erase(args.begin());
+  if (command == "pair") return claydem::cli::pairCommand(args);
+  std::fprintf(stderr, "claydem: unknown command '%s'\n\n%s", command.c_str(), kUsage);
+  return claydem::cli::kExitBadInput;
+}

@@ -1,0 +1,57 @@
+// Chords and bands of the overlap polygon I (SPEC 3, paper Figure 1b).
+//
+// Between consecutive vertex abscissae a convex polygon's chord [y_lo(x), y_hi(x)] has
+// linear ends: I is a sequence of "pieces" on which the chord length l(x) is linear and the
+// y-moment density (y_hi^2 - y_lo^2) / 2 is quadratic. The paper's bands divide I's
+// x-extent into N equal widths w; each band keeps its exact area a_i and area centroid
+// (x_i, y_i), with l_i = a_i / w, so band sums reproduce I's area for any N.
+#pragma once
+
+#include <array>
+
+#include "geometry/polygon_clip.hpp"
+
+namespace claydem::geometry {
+
+struct ChordPiece {
+  double xa = 0, xb = 0;    // abscissa range, xa < xb [nm]
+  double loA = 0, loB = 0;  // y_lo at xa and xb
+  double hiA = 0, hiB = 0;  // y_hi at xa and xb
+
+  double width() const { return xb - xa; }
+};
+
+struct ChordPieces {
+  std::array<ChordPiece, SmallPolygon::kCapacity> pieces;
+  int size = 0;
+  double xMin = 0, xMax = 0;
+};
+
+// Splits a counter-clockwise convex polygon into chord pieces, left to right.
+ChordPieces chordPieces(const SmallPolygon& polygon);
+
+// Exact integrals over the part of the pieces with x in [x0, x1]:
+// area, first moments integral x dA and integral y dA.
+struct AreaIntegrals {
+  double area = 0;
+  double momentX = 0;
+  double momentY = 0;
+};
+AreaIntegrals integrateStrip(const ChordPieces& pieces, double x0, double x1);
+
+struct Band {
+  double xa = 0, xb = 0;  // band edges [nm]
+  double area = 0;        // a_i [nm^2]
+  double cx = 0, cy = 0;  // area centroid (x_i, y_i) [nm]; meaningful when area > 0
+  double width() const { return xb - xa; }
+  double meanChord() const { return area / (xb - xa); }  // l_i = a_i / w
+};
+
+// Calls visit(const Band&) for each of the N equal bands of I's x-extent, left to right,
+// skipping bands of zero area. Cost O(N + pieces).
+template <class Visitor>
+void forEachBand(const ChordPieces& pieces, int count, Visitor&& visit);
+
+}  // namespace claydem::geometry
+
+#include "geometry/bands_impl.hpp"

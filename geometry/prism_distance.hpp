@@ -1,0 +1,77 @@
+// Exact separation distance between two placed platelets (SPEC 7, the net distance d_n),
+// specialised for right prisms and faster than Bullet's general GJK (SPEC 14).
+//
+// Method: GJK on the Minkowski difference of the two prisms, written for their support
+// functions. The support of a prism in a body-frame direction d is the support vertex of
+// its polygon for (d_x, d_y) plus (sign d_z) t/2 along the extrusion axis, so a support
+// query is one scan over the polygon's vertices. Every result is certified: GJK keeps an
+// upper bound (the distance between two points that lie on the solids) and a lower bound
+// (the separation of the two support planes along the current direction), and a
+// separation is reported only when the two agree to kPrismDistanceAccuracy.
+//
+// Same record and convention as geometry/bullet_hull.hpp: the unit normal points from
+// body 2 towards body 1, the distance is signed (< 0 penetration), points are world frame.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "geometry/bullet_hull.hpp"
+#include "geometry/prism.hpp"
+#include "geometry/types.hpp"
+
+namespace claydem::geometry {
+
+// Largest certified gap (upper - lower bound) accepted for a separation [nm]. The lower
+// bound is the support plane along the computed direction v/|v|, whose rounding error
+// (~eps |x| / d for coordinates |x| ~ 1e3 nm and gap d) tilts the plane across the
+// platelet: the bound then lags by ~eps |x|^2 / d, up to ~1e-9 nm at d = 0.5 nm, while the
+// distance itself (second order in the tilt) agrees with exact references to ~1e-12 nm.
+inline constexpr double kPrismDistanceAccuracy = 1e-7;
+
+// Below this separation [nm] the prisms are treated as touching or overlapping and the
+// answer comes from Bullet's EPA (prismClosestPoints) instead.
+inline constexpr double kPrismTouchDistance = 1e-9;
+
+enum class PrismGjkStatus {
+  kSeparated,     // points.valid, certified distance > kPrismTouchDistance
+  kTouching,      // distance below kPrismTouchDistance, or overlap: ask EPA
+  kNotConverged,  // bounds did not meet (never observed in tests), or non-finite input
+};
+
+struct PrismGjkResult {
+  ClosestPoints points;  // valid only for kSeparated
+  PrismGjkStatus status = PrismGjkStatus::kNotConverged;
+  int iterations = 0;     // support queries made
+  double lowerBound = 0;  // certified: lowerBound <= true distance <= points.distance [nm]
+};
+
+// Warm start for the next query of the same pair, kept in the pair history (STYLE 3): the
+// vertex ids (Prism::vertices() order) of the final simplex, i.e. the closest features.
+// Between DEM steps they rarely change, and a query seeded with them usually ends after
+// one support query. A cache that does not fit the prisms (ids out of range) is ignored;
+// a stale one costs iterations, never accuracy.
+struct PrismGjkCache {
+  int count = 0;  // 0: empty
+  std::array<std::int16_t, 4> idA{};
+  std::array<std::int16_t, 4> idB{};
+};
+
+// The prism GJK alone, no fallback. cache (optional, in/out) seeds the simplex and
+// receives this query's simplex (emptied unless kSeparated); without it the search starts
+// along the centroid offset. Thread-safe (no shared state), no allocation.
+PrismGjkResult prismGjk(const Prism& prism1, const Pose& pose1, const Prism& prism2,
+                        const Pose& pose2, PrismGjkCache* cache = nullptr);
+
+// Closest points for any pair: the prism GJK for separated prisms, Bullet's GJK/EPA
+// (closestPoints) for touching or overlapping ones or if the prism GJK does not certify.
+// valid = false only if Bullet fails as well.
+ClosestPoints prismClosestPoints(const ConvexHull& hull1, const Pose& pose1,
+                                 const ConvexHull& hull2, const Pose& pose2,
+                                 PrismGjkCache* cache = nullptr);
+
+// The same without prebuilt hulls: the (rare) fallback builds temporary Bullet hulls.
+ClosestPoints prismClosestPoints(const Prism& prism1, const Pose& pose1, const Prism& prism2,
+                                 const Pose& pose2, PrismGjkCache* cache = nullptr);
+
+}  // namespace claydem::geometry

@@ -1,0 +1,28 @@
+# Paper Figure 8b: van der Waals force vs net distance d_n between platelets A and B,
+# theta = 0, d_n 0.5-15 nm (0.1 nm steps), N_x = 8 bands; this series: Hamaker constant A =
+# 2e-19 J.
+# Medium otherwise paper 2.1 defaults (293 K, 50 mV, 0.0015 mol/L, eps 80.1, v 1).
+# cutoff raised to 20 nm so that the decay beyond the default 10 nm cut-off is visible;
+# mechanical_gap: 0 nm, so that the DL and vdW laws themselves are shown, without the constant
+# plateau below d_m (these figures study the laws, not the contact).
+# Platelet 1 = A (4 edges, upper, tilted by theta), platelet 2 = B (7 edges, lower),
+# vertex lists as in tests/support/platelets.hpp, 0.06 um thick.
+# Run: build/tools/claydem pair THIS.yaml --out DIR   (all: scripts/make-pair-figures.sh)
+pair:
+  platelet_1: {polygon: [[0.00, 0.00], [0.55, 0.06], [0.50, 0.52], [0.04, 0.46]], polygon_unit: um, thickness: 0.06 um}   # A
+  platelet_2: {polygon: [[0.28, 0.00], [0.17, 0.21], [-0.05, 0.29], [-0.25, 0.14], [-0.27, -0.09], [-0.10, -0.26], [0.15, -0.24]], polygon_unit: um, thickness: 0.06 um}   # B
+  theta_deg: [0]
+  gap_nm: {from: 0.5, to: 15, count: 146}
+medium:
+  temperature: 293 K
+  concentration: 0.0015 mol/L
+  valence: 1
+  relative_permittivity: 80.1
+  surface_potential: 50 mV
+  hamaker: 2e-19 J
+  debye_convention: si
+interaction:
+  integration: bands
+  bands: 8
+  cutoff: 20 nm
+  mechanical_gap: 0 nm

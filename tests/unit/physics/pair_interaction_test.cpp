@@ -1,0 +1,152 @@
+// The composed pair interaction (SPEC 3-8, 12): momentum balance for arbitrary placements,
+// overlapping ones included; range limits; the mechanical cut-off gap; contact normal rules.
+#include "physics/pair_interaction.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "engine/pair_sweep.hpp"
+#include "geometry/bullet_hull.hpp"
+#include "physics/units.hpp"
+#include "support/platelets.hpp"
+
+namespace claydem::physics {
+namespace {
+
+constexpr double kDeg = units::kDegree;
+
+struct PairSetup {
+  geometry::Prism p1 = testing::plateletB();
+  geometry::Prism p2 = testing::plateletC();
+  geometry::ConvexHull h1{p1};
+  geometry::ConvexHull h2{p2};
+};
+
+PairForces evaluate(const PairSetup& s, const Pose& pose1, const Pose& pose2, const Medium& medium,
+                    const InteractionParams& params) {
+  const geometry::ClosestPoints cp = geometry::closestPoints(s.h1, pose1, s.h2, pose2);
+  EXPECT_TRUE(cp.valid);
+  return evaluatePairStatic({&s.p1, pose1}, {&s.p2, pose2}, cp, medium, params);
+}
+
+void expectMomentumBalance(const PairForces& f, const Pose& p1, const Pose& p2) {
+  ASSERT_TRUE(f.force1.allFinite() && f.torque1.allFinite() && f.force2.allFinite() &&
+              f.torque2.allFinite());
+  const double scale = std::max(f.force1.norm(), 1e-30);
+  EXPECT_LE((f.force1 + f.force2).norm(), 1e-14 * scale);
+  const Vec3 angular =
+      f.torque1 + f.torque2 + p1.position.cross(f.force1) + p2.position.cross(f.force2);
+  EXPECT_LE(angular.norm(), 1e-9 * scale * (1 + p1.position.norm() + p2.position.norm()));
+}
+
+TEST(PairInteraction, MomentumBalancesForRandomPlacementsIncludingOverlaps) {
+  const PairSetup s;
+  const Medium medium(MediumParams::paperTable1(0.16));
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(-1, 1), gap(-3, 8);
+  int overlapping = 0, interacting = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    InteractionParams params;
+    params.integration = trial % 2 ? Integration::Exact : Integration::Bands;
+    const double theta = std::acos(std::abs(unit(rng)));
+    const Pose pose1 = engine::platelet1Pose(s.p1, theta, M_PI * unit(rng),
+                                             Vec2(200 * unit(rng), 200 * unit(rng)), gap(rng));
+    Pose pose2 = engine::platelet2Pose(s.p2);
+    pose2.orientation = Quat(Eigen::AngleAxisd(M_PI * unit(rng), Vec3::UnitZ()));
+    const PairForces f = evaluate(s, pose1, pose2, medium, params);
+    if (f.netDistance < 0) ++overlapping;
+    if (f.force1.norm() > 0) ++interacting;
+    expectMomentumBalance(f, pose1, pose2);
+  }
+  EXPECT_GT(overlapping, 20);
+  EXPECT_GT(interacting, 200);
+}
+
+TEST(PairInteraction, NoColloidalForceBeyondTheCutoff) {
+  const PairSetup s;
+  const Medium medium(MediumParams::paperTable1(0.0015));
+  InteractionParams params;
+  const Pose pose2 = engine::platelet2Pose(s.p2);
+  const PairForces inside = evaluate(s, engine::platelet1Pose(s.p1, 0, 0, Vec2::Zero(), 9.99), pose2, medium, params);
+  const PairForces outside = evaluate(s, engine::platelet1Pose(s.p1, 0, 0, Vec2::Zero(), 10.01), pose2, medium, params);
+  EXPECT_GT(inside.doubleLayer.force.norm(), 0);
+  EXPECT_GT(inside.vanDerWaals.force.norm(), 0);
+  EXPECT_EQ(outside.force1.norm(), 0);
+  EXPECT_EQ(outside.torque1.norm(), 0);
+}
+
+TEST(PairInteraction, ColloidalForcesFreezeBelowTheMechanicalGap) {
+  const PairSetup s;
+  const Medium medium(MediumParams::paperTable1(0.16));
+  InteractionParams params;
+  const Pose pose2 = engine::platelet2Pose(s.p2);
+  const Vec2 offset(-150, 0);  // platelet 1's lowest vertex lies over platelet 2's facet
+  for (double theta : {0.0, 4.0 * kDeg}) {
+    const PairForces atGap = evaluate(s, engine::platelet1Pose(s.p1, theta, 0.2, offset, params.mechanicalGap), pose2, medium, params);
+    const PairForces below = evaluate(s, engine::platelet1Pose(s.p1, theta, 0.2, offset, 0.4), pose2, medium, params);
+    InteractionParams noGap = params;
+    noGap.mechanicalGap = 0;
+    const PairForces unshifted = evaluate(s, engine::platelet1Pose(s.p1, theta, 0.2, offset, 0.4), pose2, medium, noGap);
+    EXPECT_LT(atGap.mechanical.force.norm(), 1e-6);  // d_n = d_m up to GJK round-off
+    EXPECT_GT(below.mechanical.force.z(), 0);
+    // Parallel platelets: every separation is shifted back by exactly d_m - d_n, so the
+    // forces are those at d_m. Inclined: the shift is added to h (SPEC 7) while moving the
+    // platelet down changes h by cos(theta)/cos(theta/2) times as much, so the forces
+    // stay within O(theta^2) of their values at d_m.
+    const double tol = theta == 0 ? 1e-12 : 2e-3;
+    EXPECT_NEAR((below.doubleLayer.force - atGap.doubleLayer.force).norm(), 0, tol * atGap.doubleLayer.force.norm());
+    EXPECT_NEAR((below.vanDerWaals.force - atGap.vanDerWaals.force).norm(), 0, tol * atGap.vanDerWaals.force.norm());
+    // Without the rule the attraction at 0.4 nm would be over twice as large.
+    EXPECT_GT(unshifted.vanDerWaals.force.norm(), 2 * atGap.vanDerWaals.force.norm());
+  }
+}
+
+TEST(PairInteraction, NormalContactFollowsTheCutoffGapAndTheParallelRule) {
+  const PairSetup s;
+  const Medium medium(MediumParams::paperTable1(0.16));
+  InteractionParams params;
+  params.normalStiffness = 60.0 * units::kNewtonPerMetre;  // Fig. 9: 60 N/m
+  params.mechanicalGap = 1.0;
+  const Pose pose2 = engine::platelet2Pose(s.p2);
+  // Parallel: along the mid-plane normal, at the centroid of the overlap.
+  const Pose flat = engine::platelet1Pose(s.p1, 0, 0.3, Vec2(40, 20), 0.7);
+  const PairForces f = evaluate(s, flat, pose2, medium, params);
+  EXPECT_NEAR(f.mechanical.force.z(), 60e3 * 0.3, 1e-9 * 60e3 * 0.3);
+  EXPECT_NEAR(f.mechanical.force.head<2>().norm(), 0, 1e-12);
+  // Inclined beyond the tolerance: GJK's normal (vertex on face: +z) at the lowest vertex.
+  const Pose tilted = engine::platelet1Pose(s.p1, 5 * kDeg, 0.3, Vec2(-150, 0), 0.7);
+  const PairForces g = evaluate(s, tilted, pose2, medium, params);
+  EXPECT_NEAR(g.mechanical.force.z(), 60e3 * 0.3, 1e-6 * 60e3 * 0.3);
+  EXPECT_NEAR(g.mechanical.reference.z(), 0.35, 1e-6);  // midway between vertex and face
+  // K_n = 2 E R from the modulus with the equal-volume radii (Eq. 16).
+  InteractionParams byModulus;
+  const ContactParams cp = pairContactParams(byModulus, s.p1, s.p2);
+  const double r1 = s.p1.equalVolumeSphereRadius(), r2 = s.p2.equalVolumeSphereRadius();
+  EXPECT_NEAR(cp.normalStiffness, 2 * 10.0 * r1 * r2 / (r1 + r2), 1e-12 * cp.normalStiffness);
+}
+
+TEST(PairInteraction, LargeAnglesUseTheCuboidAndSkipOptionsApply) {
+  const PairSetup s;
+  const Medium medium(MediumParams::paperTable1(0.16));
+  const Pose pose2 = engine::platelet2Pose(s.p2);
+  InteractionParams params;
+  const PairForces below = evaluate(s, engine::platelet1Pose(s.p1, 72 * kDeg, 0, Vec2::Zero(), 1.0), pose2, medium, params);
+  const PairForces above = evaluate(s, engine::platelet1Pose(s.p1, 74 * kDeg, 0, Vec2::Zero(), 1.0), pose2, medium, params);
+  EXPECT_FALSE(below.vdwCuboid);
+  EXPECT_TRUE(above.vdwCuboid);
+  EXPECT_LT(above.vanDerWaals.force.z(), 0);  // attractive: pulls platelet 1 down
+  params.skipVdwFrom = 10 * kDeg;
+  params.skipVdwTo = 80 * kDeg;
+  params.skipDoubleLayerAbove = 10 * kDeg;
+  const PairForces skipped = evaluate(s, engine::platelet1Pose(s.p1, 45 * kDeg, 0, Vec2::Zero(), 1.0), pose2, medium, params);
+  EXPECT_EQ(skipped.vanDerWaals.force.norm(), 0);
+  EXPECT_EQ(skipped.doubleLayer.force.norm(), 0);
+  const PairForces kept = evaluate(s, engine::platelet1Pose(s.p1, 5 * kDeg, 0, Vec2::Zero(), 1.0), pose2, medium, params);
+  EXPECT_GT(kept.vanDerWaals.force.norm(), 0);
+  EXPECT_GT(kept.doubleLayer.force.norm(), 0);
+}
+
+}  // namespace
+}  // namespace claydem::physics
