@@ -12,8 +12,8 @@ namespace claydem::engine {
 Pose platelet1Pose(const geometry::Prism& prism1, double theta, double spin, const Vec2& offset,
                    double gap) {
   Pose pose;
-  pose.orientation = Quat(Eigen::AngleAxisd(theta, Vec3::UnitY())) *
-                     Quat(Eigen::AngleAxisd(spin, Vec3::UnitZ()));
+  pose.orientation =
+      Quat(Eigen::AngleAxisd(theta, Vec3::UnitY())) * Quat(Eigen::AngleAxisd(spin, Vec3::UnitZ()));
   pose.orientation.normalize();
   double lowest = 0;
   bool first = true;
@@ -50,7 +50,8 @@ std::vector<PairSweepRow> runPairSweep(const PairSweepConfig& config) {
     row.theta = config.thetas[static_cast<size_t>(k / nGap)];
     row.gap = config.gaps[static_cast<size_t>(k % nGap)];
     const Pose pose1 = platelet1Pose(prism1, row.theta, config.spin1, config.offset, row.gap);
-    const geometry::ClosestPoints closest = geometry::prismClosestPoints(hull1, pose1, hull2, pose2);
+    const geometry::ClosestPoints closest =
+        geometry::prismClosestPoints(hull1, pose1, hull2, pose2);
     if (!closest.valid) {
 #pragma omp atomic write
       failed = true;

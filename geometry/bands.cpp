@@ -35,8 +35,10 @@ ChordPieces chordPieces(const SmallPolygon& polygon) {
   int left = 0, right = 0;
   for (int i = 1; i < n; ++i) {
     const Vec2& v = polygon[i];
-    if (v.x() < polygon[left].x() || (v.x() == polygon[left].x() && v.y() < polygon[left].y())) left = i;
-    if (v.x() > polygon[right].x() || (v.x() == polygon[right].x() && v.y() > polygon[right].y())) right = i;
+    if (v.x() < polygon[left].x() || (v.x() == polygon[left].x() && v.y() < polygon[left].y()))
+      left = i;
+    if (v.x() > polygon[right].x() || (v.x() == polygon[right].x() && v.y() > polygon[right].y()))
+      right = i;
   }
   out.xMin = polygon[left].x();
   out.xMax = polygon[right].x();

@@ -26,9 +26,9 @@ class ConvexPolygon {
 
   const std::vector<Vec2>& vertices() const { return vertices_; }
   int size() const { return static_cast<int>(vertices_.size()); }
-  double area() const { return area_; }             // [nm^2]
+  double area() const { return area_; }               // [nm^2]
   const Vec2& centroid() const { return centroid_; }  // area centroid [nm]
-  AreaMoments centralMoments() const;                // about centroid()
+  AreaMoments centralMoments() const;                 // about centroid()
   double perimeter() const;
   double meanEdgeLength() const { return perimeter() / size(); }
 

@@ -9,37 +9,43 @@ namespace {
 
 double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-// Drops consecutive vertices closer than `tolerance` and vertices on a straight line between
-// their neighbours, which clipping along shared or touching edges produces.
+// Drops, in place, consecutive vertices closer than `tolerance` and vertices on a straight
+// line between their neighbours, which clipping along shared or touching edges produces.
 void simplify(SmallPolygon& polygon, double tolerance) {
   if (polygon.size < 3) return;
-  SmallPolygon out;
+  const double tol2 = tolerance * tolerance;
+  int n = 0;
   for (int i = 0; i < polygon.size; ++i) {
-    const Vec2& v = polygon[i];
-    if (out.size > 0 && (v - out[out.size - 1]).squaredNorm() <= tolerance * tolerance) continue;
-    out.push(v);
+    if (n > 0 && (polygon[i] - polygon[n - 1]).squaredNorm() <= tol2) continue;
+    polygon[n++] = polygon[i];
   }
-  while (out.size > 1 && (out[0] - out[out.size - 1]).squaredNorm() <= tolerance * tolerance) {
-    --out.size;
-  }
-  // Remove collinear vertices (relative to the local edge lengths).
+  while (n > 1 && (polygon[0] - polygon[n - 1]).squaredNorm() <= tol2) --n;
+  polygon.size = n;
+  // Remove collinear vertices (relative to the local edge lengths), repeating until none.
   bool changed = true;
-  while (changed && out.size >= 3) {
+  while (changed && polygon.size >= 3) {
     changed = false;
-    for (int i = 0; i < out.size; ++i) {
-      const Vec2& prev = out[(i + out.size - 1) % out.size];
-      const Vec2& next = out[(i + 1) % out.size];
-      const Vec2 a = out[i] - prev;
-      const Vec2 b = next - out[i];
+    int kept = 0;
+    const int m = polygon.size;
+    for (int i = 0; i < m; ++i) {
+      const Vec2& prev = kept > 0 ? polygon[kept - 1] : polygon[m - 1];
+      const Vec2& next = polygon[(i + 1) % m];
+      const Vec2 a = polygon[i] - prev;
+      const Vec2 b = next - polygon[i];
       if (std::abs(cross(a, b)) <= 1e-12 * a.norm() * b.norm()) {
-        for (int k = i; k + 1 < out.size; ++k) out[k] = out[k + 1];
-        --out.size;
         changed = true;
-        break;
+        continue;
       }
+      polygon[kept++] = polygon[i];
     }
+    polygon.size = kept;
   }
-  polygon = out;
+}
+
+// Copies the used part of a polygon (the arrays hold kCapacity vertices).
+void copyPolygon(SmallPolygon& to, const SmallPolygon& from) {
+  to.size = from.size;
+  for (int i = 0; i < from.size; ++i) to[i] = from[i];
 }
 
 }  // namespace
@@ -82,34 +88,39 @@ void makeCounterClockwise(SmallPolygon& polygon) {
 }
 
 SmallPolygon intersectConvex(const SmallPolygon& subject, const SmallPolygon& clip) {
-  SmallPolygon current = subject;
-  SmallPolygon next;
+  SmallPolygon result;
+  SmallPolygon scratch;
   double scale = 0;
   for (int i = 0; i < subject.size; ++i) scale = std::max(scale, subject[i].cwiseAbs().maxCoeff());
   for (int i = 0; i < clip.size; ++i) scale = std::max(scale, clip[i].cwiseAbs().maxCoeff());
 
-  for (int e = 0; e < clip.size && current.size > 0; ++e) {
+  // Ping-pong between two buffers; the first pass reads the subject itself.
+  const SmallPolygon* current = &subject;
+  SmallPolygon* buffers[2] = {&result, &scratch};
+  int target = 0;
+  for (int e = 0; e < clip.size && current->size > 0; ++e) {
     const Vec2& a = clip[e];
     const Vec2 edge = clip[(e + 1) % clip.size] - a;
-    // Inside = on the left of the directed edge (counter-clockwise clip polygon).
-    auto side = [&](const Vec2& p) { return cross(edge, p - a); };
+    SmallPolygon& next = *buffers[target];
     next.size = 0;
-    for (int i = 0; i < current.size; ++i) {
-      const Vec2& p = current[i];
-      const Vec2& q = current[(i + 1) % current.size];
-      const double sp = side(p);
-      const double sq = side(q);
+    // Inside = on the left of the directed edge (counter-clockwise clip polygon).
+    const int n = current->size;
+    double sp = cross(edge, (*current)[0] - a);
+    for (int i = 0; i < n; ++i) {
+      const Vec2& p = (*current)[i];
+      const Vec2& q = (*current)[(i + 1) % n];
+      const double sq = cross(edge, q - a);
       if (sp >= 0) next.push(p);
-      if ((sp >= 0) != (sq >= 0)) {
-        const double t = sp / (sp - sq);
-        next.push(p + t * (q - p));
-      }
+      if ((sp >= 0) != (sq >= 0)) next.push(p + (sp / (sp - sq)) * (q - p));
+      sp = sq;
     }
-    std::swap(current, next);
+    current = &next;
+    target ^= 1;
   }
-  simplify(current, 1e-12 * std::max(scale, 1.0));
-  if (current.size < 3 || area(current) <= 1e-24 * std::max(scale * scale, 1.0)) current.size = 0;
-  return current;
+  if (current != &result) copyPolygon(result, *current);
+  simplify(result, 1e-12 * std::max(scale, 1.0));
+  if (result.size < 3 || area(result) <= 1e-24 * std::max(scale * scale, 1.0)) result.size = 0;
+  return result;
 }
 
 }  // namespace claydem::geometry

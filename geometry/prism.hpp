@@ -15,9 +15,9 @@ namespace claydem::geometry {
 // Mass properties of the exact prism for unit density; multiply by a density for mass
 // and inertia.
 struct MassProperties {
-  double volume = 0;              // A t [nm^3]
-  Vec3 centroid = Vec3::Zero();   // body frame; zero by construction [nm]
-  Mat3 inertia = Mat3::Zero();    // inertia tensor about the centroid per unit density [nm^5]
+  double volume = 0;             // A t [nm^3]
+  Vec3 centroid = Vec3::Zero();  // body frame; zero by construction [nm]
+  Mat3 inertia = Mat3::Zero();   // inertia tensor about the centroid per unit density [nm^5]
 };
 
 class Prism {
@@ -27,7 +27,7 @@ class Prism {
   static Result<Prism> create(const ConvexPolygon& polygon, double thickness);
 
   const ConvexPolygon& polygon() const { return polygon_; }  // centred, body frame
-  double thickness() const { return thickness_; }           // t [nm]
+  double thickness() const { return thickness_; }            // t [nm]
   int edgeCount() const { return polygon_.size(); }
 
   // 2n body-frame vertices: the bottom facet (z = -t/2) in polygon order, then the top
@@ -38,7 +38,7 @@ class Prism {
   // Characteristic radii (SPEC 8, the radius R_k of the contact stiffness).
   double equalVolumeSphereRadius() const;  // (3 V / 4 pi)^(1/3): 183 nm for the paper's platelets
   double halfThickness() const { return 0.5 * thickness_; }
-  double equalAreaDiscRadius() const;      // sqrt(A / pi)
+  double equalAreaDiscRadius() const;  // sqrt(A / pi)
   // Radius of the smallest origin-centred sphere containing the prism (a cheap bound).
   double boundingRadius() const;
 

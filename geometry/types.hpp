@@ -14,8 +14,8 @@ using Quat = Eigen::Quaterniond;
 
 // Rigid placement of a body: x_world = position + orientation * x_body.
 struct Pose {
-  Vec3 position = Vec3::Zero();           // centroid in the world frame [nm]
-  Quat orientation = Quat::Identity();    // unit quaternion, body -> world
+  Vec3 position = Vec3::Zero();         // centroid in the world frame [nm]
+  Quat orientation = Quat::Identity();  // unit quaternion, body -> world
 
   Vec3 toWorld(const Vec3& body) const { return position + orientation * body; }
   Vec3 toWorldDirection(const Vec3& body) const { return orientation * body; }

@@ -25,21 +25,22 @@ const char* toString(Integration integration);
 
 struct InteractionParams {
   Integration integration = Integration::Exact;
-  int bands = 8;                      // N_x for Integration::Bands (paper: 8), 1..4096
-  double cutoff = 10.0;               // no DLVO force beyond this net distance [nm]
-  double mechanicalGap = 0.9;         // d_m [nm] (paper Table 1: 0.9 nm; Fig. 9: 1.0 nm)
+  int bands = 8;               // N_x for Integration::Bands (paper: 8), 1..4096
+  double cutoff = 10.0;        // no DLVO force beyond this net distance [nm]
+  double mechanicalGap = 0.9;  // d_m [nm] (paper Table 1: 0.9 nm; Fig. 9: 1.0 nm)
   double vdwSwitchAngle = 73.0 * 0.017453292519943295;  // cuboid scheme above this theta [rad]
-  double skipDoubleLayerAbove = -1;   // skip DL for theta above this [rad]; < 0: never (default)
-  double skipVdwFrom = -1;            // skip vdW for theta in [from, to] [rad]; < 0: never
+  double skipDoubleLayerAbove = -1;  // skip DL for theta above this [rad]; < 0: never (default)
+  double skipVdwFrom = -1;           // skip vdW for theta in [from, to] [rad]; < 0: never
   double skipVdwTo = -1;
-  double parallelTolerance = 0.5 * 0.017453292519943295;  // below this theta the contact uses
-                                      // the mid-plane normal and the centroid of I [rad]
+  double parallelTolerance =
+      0.5 * 0.017453292519943295;  // below this theta the contact uses
+                                   // the mid-plane normal and the centroid of I [rad]
   // Mechanical contact: K_n from the modulus (or given directly), SPEC 8.
-  double contactModulus = 10.0;       // E [MPa] (Table 1: 10 MPa)
-  double normalStiffness = 0;         // K_n [pN/nm]; > 0 overrides the modulus (Fig. 9: 60 N/m)
-  double stiffnessRatio = 2.0;        // xi_k = K_n / K_s (Table 1: 2.0)
-  double friction = 0.5;              // mu (Table 1)
-  double rollingFriction = 0.15;      // mu_r (Table 1)
+  double contactModulus = 10.0;   // E [MPa] (Table 1: 10 MPa)
+  double normalStiffness = 0;     // K_n [pN/nm]; > 0 overrides the modulus (Fig. 9: 60 N/m)
+  double stiffnessRatio = 2.0;    // xi_k = K_n / K_s (Table 1: 2.0)
+  double friction = 0.5;          // mu (Table 1)
+  double rollingFriction = 0.15;  // mu_r (Table 1)
   ContactRadius contactRadius = ContactRadius::EqualVolumeSphere;
 };
 
@@ -50,9 +51,9 @@ struct PlacedPrism {
 
 struct PairForces {
   Wrench doubleLayer, vanDerWaals, mechanical;  // parts, each on platelet 1
-  double theta = 0;           // acute angle between the normals [rad]
-  double netDistance = 0;     // d_n [nm] (negative: overlap)
-  bool vdwCuboid = false;     // the large-angle scheme was used
+  double theta = 0;                             // acute angle between the normals [rad]
+  double netDistance = 0;                       // d_n [nm] (negative: overlap)
+  bool vdwCuboid = false;                       // the large-angle scheme was used
   // Totals: force on each platelet and torque about its own centroid.
   Vec3 force1 = Vec3::Zero(), torque1 = Vec3::Zero();
   Vec3 force2 = Vec3::Zero(), torque2 = Vec3::Zero();

@@ -24,7 +24,7 @@ inline constexpr double kKilogram = 1e21;
 inline constexpr double kNewton = kKilogram * kMetre / (kSecond * kSecond);  // 1e12: 1 pN internal
 inline constexpr double kJoule = kNewton * kMetre;                           // 1e21: 1 zJ internal
 inline constexpr double kPascal = kNewton / (kMetre * kMetre);               // 1e-6: 1 MPa internal
-inline constexpr double kKgPerM3 = kKilogram / (kMetre * kMetre * kMetre);  // 1e-6
+inline constexpr double kKgPerM3 = kKilogram / (kMetre * kMetre * kMetre);   // 1e-6
 inline constexpr double kNewtonPerMetre = kNewton / kMetre;                  // 1e3
 inline constexpr double kPerCubicMetre = 1.0 / (kMetre * kMetre * kMetre);   // 1e-27
 inline constexpr double kNewtonMetre = kNewton * kMetre;                     // 1e21
@@ -36,10 +36,10 @@ inline constexpr double kNanometre = 1.0;
 inline constexpr double kMicrometre = 1e3;
 
 // CODATA 2018 exact values, SI.
-inline constexpr double kBoltzmannSI = 1.380649e-23;        // J/K
-inline constexpr double kElementaryChargeSI = 1.602176634e-19;  // C
+inline constexpr double kBoltzmannSI = 1.380649e-23;               // J/K
+inline constexpr double kElementaryChargeSI = 1.602176634e-19;     // C
 inline constexpr double kVacuumPermittivitySI = 8.8541878128e-12;  // F/m
-inline constexpr double kAvogadro = 6.02214076e23;          // 1/mol
+inline constexpr double kAvogadro = 6.02214076e23;                 // 1/mol
 
 // Internal-unit constants.
 inline constexpr double kBoltzmann = kBoltzmannSI * kJoule;  // zJ/K (k T at 293 K = 4.045 zJ)

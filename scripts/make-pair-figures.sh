@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Runs every pair scenario under scenarios/pairs/ with `claydem pair` and draws the paper's
-# pair figures (tools/plot/figures.json) into docs/figures/*.png; see docs/pair-figures.md.
+# Runs every pair scenario under scenarios/pairs/ with `claydem pair`, draws the paper's pair
+# figures (tools/plot/figures.json) into docs/figures/*.png and writes the numbers quoted in
+# docs/pair-figures.md to DIR/numbers.md (tools/plot/pair_numbers.py).
 #
 #   scripts/make-pair-figures.sh [--runs DIR] [--no-run] [--only FIGURE ...]
 #
@@ -24,7 +25,7 @@ while [[ $# -gt 0 ]]; do
     --runs) runs="$2"; shift 2 ;;
     --no-run) run=0; shift ;;
     --only) only+=(--only "$2"); shift 2 ;;
-    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
     *) echo "make-pair-figures: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
@@ -50,4 +51,5 @@ if ! "$python" -c 'import matplotlib' 2>/dev/null; then
 fi
 "$python" tools/plot/plot_pairs.py --figures tools/plot/figures.json --runs "$runs" \
   --outdir docs/figures "${only[@]}"
-"$python" tools/plot/pair_numbers.py --runs "$runs"
+"$python" tools/plot/pair_numbers.py --runs "$runs" > "$runs/numbers.md"
+echo "make-pair-figures: numbers quoted in docs/pair-figures.md -> $runs/numbers.md"

@@ -27,7 +27,8 @@ namespace claydem::engine {
 
 // Reads `node` (may be undefined: all defaults) into the params; reports problems to
 // `diagnostics` under the key path `path` ("medium", "interaction").
-physics::MediumParams readMedium(const YAML::Node& node, const std::string& path, Diagnostics& diagnostics);
+physics::MediumParams readMedium(const YAML::Node& node, const std::string& path,
+                                 Diagnostics& diagnostics);
 physics::InteractionParams readInteraction(const YAML::Node& node, const std::string& path,
                                            Diagnostics& diagnostics);
 

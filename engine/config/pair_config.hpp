@@ -25,11 +25,12 @@ namespace claydem::engine {
 
 struct PairSweepConfig {
   std::string sourceFile;
-  std::optional<geometry::Prism> platelet1, platelet2;  // validated, re-centred on their area centroids
-  double spin1 = 0;                       // [rad]
-  Vec2 offset = Vec2::Zero();             // [nm]
-  std::vector<double> thetas;             // [rad], in input order
-  std::vector<double> gaps;               // [nm], in input order
+  std::optional<geometry::Prism> platelet1,
+      platelet2;               // validated, re-centred on their area centroids
+  double spin1 = 0;            // [rad]
+  Vec2 offset = Vec2::Zero();  // [nm]
+  std::vector<double> thetas;  // [rad], in input order
+  std::vector<double> gaps;    // [nm], in input order
   physics::MediumParams medium;
   physics::InteractionParams interaction;
 };

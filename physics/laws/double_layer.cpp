@@ -14,6 +14,16 @@ double DoubleLayerLadder::value(int level, double h) const {
   return scale * table_->tails(zeta)[level];
 }
 
+std::array<double, DoubleLayerLadder::kMaxLevel + 1> DoubleLayerLadder::levels(double h) const {
+  std::array<double, kMaxLevel + 1> out = table_->tails(std::max(0.0, halfKappa_ * h));
+  double scale = pressureScale_;
+  for (int k = 0; k <= kMaxLevel; ++k) {
+    out[k] *= scale;
+    scale *= lengthScale_;
+  }
+  return out;
+}
+
 double DoubleLayerLadder::smoothLength(double h) const {
   return lengthScale_ * table_->smoothScale(std::max(0.0, halfKappa_ * h));
 }
@@ -41,12 +51,21 @@ Wrench midPlaneWrench(const geometry::PairFrame& frame, double force, double mom
 Wrench doubleLayerExact(const geometry::PairFrame& frame, const geometry::ChordPieces& pieces,
                         const DoubleLayerLadder& ladder, double shift) {
   double force = 0, momentX = 0, momentY = 0;
+  if (pieces.size == 0) return midPlaneWrench(frame, 0, 0, 0);
+  // Separations at the piece boundaries (shared by adjacent pieces), with their ladders.
+  double hStart = std::max(frame.gapAt(pieces.pieces[0].xa) + shift, kMinSeparation);
+  LadderLevels<DoubleLayerLadder> atStart = ladder.levels(hStart);
   for (int q = 0; q < pieces.size; ++q) {
     const geometry::ChordPiece& piece = pieces.pieces[q];
     const double d = piece.width();
+    const double rawEnd = frame.gapAt(piece.xb) + shift;
+    const double hEnd = std::max(rawEnd, kMinSeparation);
+    const double slope = (hEnd == rawEnd && hStart == frame.gapAt(piece.xa) + shift)
+                             ? frame.hSlope
+                             : (hEnd - hStart) / d;
+    const LadderLevels<DoubleLayerLadder> atEnd = ladder.levels(hEnd);
     // Along the piece, u = x - xa in [0, d]: h = h(xa) + shift + hSlope u.
-    const SeparationSegment h = floorSegment(frame.gapAt(piece.xa) + shift, frame.hSlope, d);
-    const auto m = segmentMoments<2>(ladder, 0, h.start, h.slope, d);
+    const auto m = segmentMoments<2>(ladder, 0, hStart, slope, d, atStart, atEnd);
     // Chord l(u) = l0 + ls u; x l = xa l0 + (l0 + xa ls) u + ls u^2;
     // y-moment density (y_hi^2 - y_lo^2)/2 = q0 + q1 u + q2 u^2.
     const double sl = (piece.loB - piece.loA) / d;
@@ -59,6 +78,8 @@ Wrench doubleLayerExact(const geometry::PairFrame& frame, const geometry::ChordP
     force += l0 * m[0] + ls * m[1];
     momentX += piece.xa * l0 * m[0] + (l0 + piece.xa * ls) * m[1] + ls * m[2];
     momentY += q0 * m[0] + q1 * m[1] + q2 * m[2];
+    hStart = hEnd;
+    atStart = atEnd;
   }
   return midPlaneWrench(frame, force, momentX, momentY);
 }
@@ -68,7 +89,8 @@ Wrench doubleLayerBands(const geometry::PairFrame& frame, const geometry::ChordP
   double force = 0, momentX = 0, momentY = 0;
   geometry::forEachBand(pieces, bands, [&](const geometry::Band& band) {
     // Eq. 1: F_i = 2 n k T a_i [cosh phi_m(kappa h_i / 2) - 1], h_i at the band centroid.
-    const double f = band.area * ladder.pressure(std::max(frame.gapAt(band.cx) + shift, kMinSeparation));
+    const double f =
+        band.area * ladder.pressure(std::max(frame.gapAt(band.cx) + shift, kMinSeparation));
     force += f;
     momentX += f * band.cx;
     momentY += f * band.cy;

@@ -12,6 +12,8 @@
 //          moment, in closed form per chord piece (physics/ladder_integral.hpp).
 #pragma once
 
+#include <array>
+
 #include "geometry/bands.hpp"
 #include "geometry/pair_frame.hpp"
 #include "physics/medium.hpp"
@@ -32,6 +34,7 @@ class DoubleLayerLadder {
         pressureScale_(medium.pressureScale()) {}
 
   double value(int level, double h) const;
+  std::array<double, kMaxLevel + 1> levels(double h) const;
   double smoothLength(double h) const;
   // The pressure 2 n k T [cosh phi_m - 1] at separation h [MPa].
   double pressure(double h) const;

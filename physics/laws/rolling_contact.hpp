@@ -21,12 +21,12 @@ enum class ContactRadius { EqualVolumeSphere, HalfThickness, EqualAreaDisc };
 const char* toString(ContactRadius radius);
 
 struct ContactParams {
-  double normalStiffness = 0;   // K_n [pN/nm]
-  double shearStiffness = 0;    // K_s [pN/nm]
-  double rollingStiffness = 0;  // K_r [pN nm / rad]
-  double friction = 0.5;        // mu, dimensionless (paper Table 1: 0.5)
+  double normalStiffness = 0;     // K_n [pN/nm]
+  double shearStiffness = 0;      // K_s [pN/nm]
+  double rollingStiffness = 0;    // K_r [pN nm / rad]
+  double friction = 0.5;          // mu, dimensionless (paper Table 1: 0.5)
   double rollingFriction = 0.15;  // mu_r, dimensionless (Table 1: 0.15)
-  double radius = 0;            // effective radius R [nm]
+  double radius = 0;              // effective radius R [nm]
 };
 
 // Effective radius R1 R2 / (R1 + R2); pass infinity for a wall.
@@ -49,18 +49,19 @@ struct ContactHistory {
 };
 
 struct ContactKinematics {
-  double overlap = 0;                       // u_n = d_m - d_n [nm]; <= 0 means no contact
-  Vec3 normal = Vec3::UnitZ();              // n_c, unit, from body 2 towards body 1
-  Vec3 shearIncrement = Vec3::Zero();       // relative displacement of 1 w.r.t. 2 at the contact point this step [nm]
-  Vec3 rotationIncrement = Vec3::Zero();    // relative rotation of 1 w.r.t. 2 this step [rad]
+  double overlap = 0;           // u_n = d_m - d_n [nm]; <= 0 means no contact
+  Vec3 normal = Vec3::UnitZ();  // n_c, unit, from body 2 towards body 1
+  Vec3 shearIncrement =
+      Vec3::Zero();  // relative displacement of 1 w.r.t. 2 at the contact point this step [nm]
+  Vec3 rotationIncrement = Vec3::Zero();  // relative rotation of 1 w.r.t. 2 this step [rad]
 };
 
 struct ContactForce {
-  Vec3 force = Vec3::Zero();     // F_n + F_s on body 1 at the contact point [pN]
-  Vec3 couple = Vec3::Zero();    // M_r on body 1 [pN nm]
-  double normalForce = 0;        // |F_n| [pN]
-  bool sliding = false;          // the Coulomb cap was active
-  bool rolling = false;          // the rolling cap was active
+  Vec3 force = Vec3::Zero();   // F_n + F_s on body 1 at the contact point [pN]
+  Vec3 couple = Vec3::Zero();  // M_r on body 1 [pN nm]
+  double normalForce = 0;      // |F_n| [pN]
+  bool sliding = false;        // the Coulomb cap was active
+  bool rolling = false;        // the rolling cap was active
 };
 
 // One step of the full law; updates `history`. With overlap <= 0 returns zero and clears

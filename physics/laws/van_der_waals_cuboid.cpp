@@ -35,14 +35,13 @@
 // Units: lengths nm, f in pN/nm^3 (A in zJ), force pN, moment pN nm.
 #include "physics/laws/van_der_waals_cuboid.hpp"
 
-#include "physics/laws/separation_floor.hpp"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <vector>
 
 #include "physics/ladder_integral.hpp"
+#include "physics/laws/separation_floor.hpp"
 
 namespace claydem::physics {
 namespace {

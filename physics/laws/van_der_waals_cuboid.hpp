@@ -34,7 +34,8 @@ struct Parallelepiped {
 
 // The cuboid EABF-IJKL of platelet 1 for the given plane: corner E, edge1 = EA, edge2 = EF,
 // edge3 = EI.
-Parallelepiped edgeToFaceCuboid(const geometry::Prism& prism1, const Pose& pose1, const SlabPlane& plane);
+Parallelepiped edgeToFaceCuboid(const geometry::Prism& prism1, const Pose& pose1,
+                                const SlabPlane& plane);
 
 // The integral of f(h + shift) over the parallelepiped, directed along -plane.normal, with
 // its exact moment (reference point: the corner). Accurate (< 1e-9 relative) for every

@@ -29,16 +29,28 @@ Wrench vanDerWaalsExact(const geometry::PairFrame& frame, const geometry::ChordP
                         const VanDerWaalsSlabLadder& ladder, double thickness1, double shift) {
   const double c = frame.cosHalf;
   const double t1 = thickness1;
-  double force = 0;                     // integral of l Phi dx
-  double mx = 0, my = 0, mz = 0;        // integral of (r - origin) f dV in local axes
+  double force = 0;               // integral of l Phi dx
+  double mx = 0, my = 0, mz = 0;  // integral of (r - origin) f dV in local axes
+  using Levels = LadderLevels<VanDerWaalsSlabLadder>;
+  Levels nearStart{}, farStart{};
+  double dStart = 0;
   for (int q = 0; q < pieces.size; ++q) {
     const geometry::ChordPiece& piece = pieces.pieces[q];
     const double d = piece.width();
     const DistanceProfile D = facetDistance(frame, piece.xa, d, shift);
-    const auto near1 = segmentMoments<2>(ladder, 1, D.start, D.slope, d);        // T_1(D)
-    const auto far1 = segmentMoments<2>(ladder, 1, D.start + t1, D.slope, d);    // T_1(D + t1)
-    const auto near2 = segmentMoments<1>(ladder, 2, D.start, D.slope, d);        // T_2(D)
-    const auto far2 = segmentMoments<1>(ladder, 2, D.start + t1, D.slope, d);    // T_2(D + t1)
+    if (q == 0 || D.start != dStart) {
+      nearStart = ladder.levels(D.start);
+      farStart = ladder.levels(D.start + t1);
+    }
+    const double dEnd = D.start + D.slope * d;
+    const Levels nearEnd = ladder.levels(dEnd), farEnd = ladder.levels(dEnd + t1);
+    const auto near1 = segmentMoments<2>(ladder, 1, D.start, D.slope, d, nearStart, nearEnd);
+    const auto far1 = segmentMoments<2>(ladder, 1, D.start + t1, D.slope, d, farStart, farEnd);
+    const auto near2 = segmentMoments<1>(ladder, 2, D.start, D.slope, d, nearStart, nearEnd);
+    const auto far2 = segmentMoments<1>(ladder, 2, D.start + t1, D.slope, d, farStart, farEnd);
+    dStart = dEnd;
+    nearStart = nearEnd;
+    farStart = farEnd;
     std::array<double, 3> phi;
     for (int j = 0; j < 3; ++j) phi[j] = (near1[j] - far1[j]) / c;
 

@@ -11,6 +11,7 @@
 // Units: A [zJ], h and t2 [nm], f [pN/nm^3].
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -48,6 +49,20 @@ class VanDerWaalsSlabLadder {
       default:
         return 0.0;
     }
+  }
+
+  // All levels at once, sharing the products.
+  std::array<double, kMaxLevel + 1> levels(double h) const {
+    const double t = t_;
+    const double g = h + t;
+    const double hg = h * g;
+    const double inv = 1.0 / hg;
+    const double st = scale_ * t;
+    const double l3 = st * inv / 6.0;
+    const double l2 = st * (h + g) * inv * inv / 6.0;
+    const double l1 = st * (h * h + h * g + g * g) * inv * inv * inv / 3.0;
+    const double l0 = st * (h + g) * (h * h + g * g) * inv * inv * inv * inv;
+    return {l0, l1, l2, l3, scale_ * std::log1p(t / h) / 6.0};
   }
 
   // f ~ h^-4 near the slab: over an increment equal to h itself, the integrand's nearest

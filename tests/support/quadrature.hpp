@@ -2,9 +2,9 @@
 // interval, independent of the kernels' closed forms and Gauss-Legendre fallbacks.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
-#include <algorithm>
 #include <functional>
 
 namespace claydem::testing {
@@ -41,7 +41,8 @@ double adaptive(const F& f, double a, double b, double tolerance, int depth) {
   const double whole = kronrod(f, a, b, error);
   if (error <= tolerance || depth <= 0) return whole;
   const double m = 0.5 * (a + b);
-  return adaptive(f, a, m, 0.5 * tolerance, depth - 1) + adaptive(f, m, b, 0.5 * tolerance, depth - 1);
+  return adaptive(f, a, m, 0.5 * tolerance, depth - 1) +
+         adaptive(f, m, b, 0.5 * tolerance, depth - 1);
 }
 }  // namespace detail
 
@@ -55,11 +56,13 @@ double integrate(const F& f, double a, double b, double absoluteTolerance) {
 // Integral of f over [a, b] to a relative tolerance of the integral's magnitude, estimated
 // first on `panels` equal panels (give enough panels to resolve the integrand's peaks).
 template <class F>
-double integrateRelative(const F& f, double a, double b, double relativeTolerance, int panels = 64) {
+double integrateRelative(const F& f, double a, double b, double relativeTolerance,
+                         int panels = 64) {
   if (b <= a) return 0.0;
   double estimate = 0, error = 0;
   const double w = (b - a) / panels;
-  for (int i = 0; i < panels; ++i) estimate += std::abs(detail::kronrod(f, a + i * w, a + (i + 1) * w, error));
+  for (int i = 0; i < panels; ++i)
+    estimate += std::abs(detail::kronrod(f, a + i * w, a + (i + 1) * w, error));
   const double tolerance = std::max(relativeTolerance * estimate, 1e-300);
   double sum = 0;
   for (int i = 0; i < panels; ++i) {

@@ -68,8 +68,10 @@ inline physics::Wrench referenceDoubleLayer(const geometry::PairFrame& f,
   double x0, x1;
   overlapExtent(f, x0, x1);
   auto p = [&](double x) { return ladder.pressure(f.gapAt(x) + shift); };
-  const double force = integrateRelative([&](double x) { return overlapChord(f, x).length() * p(x); }, x0, x1, tolerance, 256);
-  const double mx = integrateRelative([&](double x) { return x * overlapChord(f, x).length() * p(x); }, x0, x1, tolerance, 256);
+  const double force = integrateRelative(
+      [&](double x) { return overlapChord(f, x).length() * p(x); }, x0, x1, tolerance, 256);
+  const double mx = integrateRelative(
+      [&](double x) { return x * overlapChord(f, x).length() * p(x); }, x0, x1, tolerance, 256);
   const double my = integrateRelative(
       [&](double x) {
         const Chord c = overlapChord(f, x);
@@ -86,9 +88,8 @@ inline physics::Wrench referenceDoubleLayer(const geometry::PairFrame& f,
 // Van der Waals: int over platelet 1' of f(D + shift) along -n2, D a point's distance from
 // platelet 2's facing plane, with the exact first moment; the inner integral runs along the
 // z-line between platelet 1's two facet planes.
-inline physics::Wrench referenceVanDerWaals(const geometry::PairFrame& f, double hamaker,
-                                            double t1, double t2, double shift,
-                                            double tolerance = 1e-9) {
+inline physics::Wrench referenceVanDerWaals(const geometry::PairFrame& f, double hamaker, double t1,
+                                            double t2, double shift, double tolerance = 1e-9) {
   double x0, x1;
   overlapExtent(f, x0, x1);
   const double scale = hamaker / (2 * std::numbers::pi);
@@ -105,15 +106,18 @@ inline physics::Wrench referenceVanDerWaals(const geometry::PairFrame& f, double
     return integrateRelative(g, s1, s1 + length, 1e-11, 8);
   };
   double force = 0, mx = 0, my = 0, mz = 0;
-  force = integrateRelative([&](double x) { return overlapChord(f, x).length() * line(x, 0); }, x0, x1, tolerance, 256);
-  mx = integrateRelative([&](double x) { return x * overlapChord(f, x).length() * line(x, 0); }, x0, x1, tolerance, 256);
+  force = integrateRelative([&](double x) { return overlapChord(f, x).length() * line(x, 0); }, x0,
+                            x1, tolerance, 256);
+  mx = integrateRelative([&](double x) { return x * overlapChord(f, x).length() * line(x, 0); }, x0,
+                         x1, tolerance, 256);
   my = integrateRelative(
       [&](double x) {
         const Chord c = overlapChord(f, x);
         return c.length() > 0 ? 0.5 * (c.hi * c.hi - c.lo * c.lo) * line(x, 0) : 0.0;
       },
       x0, x1, tolerance, 256);
-  mz = integrateRelative([&](double x) { return overlapChord(f, x).length() * line(x, 1); }, x0, x1, tolerance, 256);
+  mz = integrateRelative([&](double x) { return overlapChord(f, x).length() * line(x, 1); }, x0, x1,
+                         tolerance, 256);
   physics::Wrench w;
   w.reference = f.origin;
   w.force = -force * f.n2;

@@ -42,13 +42,16 @@ Scene& scene(int which) {
 }
 
 void setLabel(benchmark::State& state, int which) {
-  state.SetLabel(which == 0 ? "theta 3 deg, 2 nm" : which == 1 ? "parallel, 1.5 nm" : "theta 80 deg, 2 nm");
+  state.SetLabel(which == 0   ? "theta 3 deg, 2 nm"
+                 : which == 1 ? "parallel, 1.5 nm"
+                              : "theta 80 deg, 2 nm");
 }
 
 void BM_FullPairEvaluation(benchmark::State& state) {
   Scene& s = scene(static_cast<int>(state.range(0)));
   physics::InteractionParams params;
-  params.integration = state.range(1) == 0 ? physics::Integration::Exact : physics::Integration::Bands;
+  params.integration =
+      state.range(1) == 0 ? physics::Integration::Exact : physics::Integration::Bands;
   params.bands = 8;
   for (auto _ : state) {
     const geometry::ClosestPoints cp = geometry::prismClosestPoints(s.h1, s.pose1, s.h2, s.pose2);
@@ -74,14 +77,16 @@ BENCHMARK(BM_FullPairEvaluationBulletGjk)->Arg(0)->ArgName("pair");
 
 void BM_DistanceBulletGjk(benchmark::State& state) {
   Scene& s = scene(static_cast<int>(state.range(0)));
-  for (auto _ : state) benchmark::DoNotOptimize(geometry::closestPoints(s.h1, s.pose1, s.h2, s.pose2));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(geometry::closestPoints(s.h1, s.pose1, s.h2, s.pose2));
   setLabel(state, static_cast<int>(state.range(0)));
 }
 BENCHMARK(BM_DistanceBulletGjk)->DenseRange(0, 2)->ArgName("pair");
 
 void BM_DistancePrism(benchmark::State& state) {
   Scene& s = scene(static_cast<int>(state.range(0)));
-  for (auto _ : state) benchmark::DoNotOptimize(geometry::prismClosestPoints(s.h1, s.pose1, s.h2, s.pose2));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(geometry::prismClosestPoints(s.h1, s.pose1, s.h2, s.pose2));
   setLabel(state, static_cast<int>(state.range(0)));
 }
 BENCHMARK(BM_DistancePrism)->DenseRange(0, 2)->ArgName("pair");
@@ -107,8 +112,10 @@ void BM_Kernel(benchmark::State& state) {
     physics::Wrench w;
     if constexpr (Kernel == 0) w = physics::doubleLayerExact(frame, pieces, dl, 0);
     if constexpr (Kernel == 1) w = physics::doubleLayerBands(frame, pieces, 8, dl, 0);
-    if constexpr (Kernel == 2) w = physics::vanDerWaalsExact(frame, pieces, vdw, s.p1.thickness(), 0);
-    if constexpr (Kernel == 3) w = physics::vanDerWaalsBands(frame, pieces, 8, vdw, s.p1.thickness(), 0);
+    if constexpr (Kernel == 2)
+      w = physics::vanDerWaalsExact(frame, pieces, vdw, s.p1.thickness(), 0);
+    if constexpr (Kernel == 3)
+      w = physics::vanDerWaalsBands(frame, pieces, 8, vdw, s.p1.thickness(), 0);
     benchmark::DoNotOptimize(w);
   }
 }
@@ -124,12 +131,14 @@ void BM_VanDerWaalsCuboid(benchmark::State& state) {
   plane.normal = Vec3::UnitZ();
   plane.offset = 0;
   plane.thickness = s.p2.thickness();
-  for (auto _ : state) benchmark::DoNotOptimize(physics::vanDerWaalsCuboid(s.p1, s.pose1, plane, vdw, 0));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(physics::vanDerWaalsCuboid(s.p1, s.pose1, plane, vdw, 0));
 }
 BENCHMARK(BM_VanDerWaalsCuboid);
 
 void BM_ContactLaw(benchmark::State& state) {
-  const physics::ContactParams params = physics::contactParamsFromModulus(10.0, 2.0, 90.0, 0.5, 0.15);
+  const physics::ContactParams params =
+      physics::contactParamsFromModulus(10.0, 2.0, 90.0, 0.5, 0.15);
   physics::ContactHistory history;
   physics::ContactKinematics k;
   k.overlap = 0.1;

@@ -39,7 +39,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 COLUMN_LABELS = {
     "theta_deg": r"inclination $\theta$ (deg)",
-    "gap_nm": r"net distance $d_n$ (nm)",
+    "gap_nm": "gap (nm): lowest vertex of platelet 1 above platelet 2's facet plane",
     "F_dl_N": "double-layer force (N)",
     "F_vdw_N": "van der Waals force (N)",
     "F_mech_N": "mechanical force (N)",

@@ -1,15 +1,21 @@
-# Paper Figure 4: double-layer force vs inclination theta between platelets B and C,
-# net distance d_n = 1 nm, theta 0-20 deg (0.1 deg steps); this series: N_x = 4 bands (the
-# paper's band sums).
-# Medium: paper 2.1 defaults (293 K, 50 mV, 0.0015 mol/L, eps 80.1, v 1), SI Debye kappa.
-# mechanical_gap: 0 nm, so that the DL and vdW laws themselves are shown, without the constant
-# plateau below d_m (these figures study the laws, not the contact).
+# Paper Figure 4: double-layer force vs inclination theta between platelets B and C, net
+# distance d_n = 1 nm, theta 0-20 deg (0.1 deg steps); this series: N_x = 4 bands (the paper's
+# band sums). Medium: paper 2.1 defaults (293 K, 50 mV, 0.0015 mol/L, eps 80.1, v 1), SI Debye
+# kappa. mechanical_gap: 0 nm, so that the DL and vdW laws themselves are shown, without the
+# constant plateau below d_m (these figures study the laws, not the contact).
 # Platelet 1 = B (7 edges, upper, tilted by theta), platelet 2 = C (5 edges, lower),
 # vertex lists as in tests/support/platelets.hpp, 0.06 um thick.
+# Alignment: spin_1 = 320 deg and offset [-0.03, 0] um put platelet 1's lowest vertex over
+# platelet 2 at every theta in 0-90 deg (>= 20 nm inside its edge), so the sweep's gap (height
+# of the lowest vertex above platelet 2's facet plane) equals the net distance d_n. With spin 0
+# and no offset a corner of platelet 1 overhangs platelet 2 and d_n exceeds the gap (see
+# docs/pair-figures.md).
 # Run: build/tools/claydem pair THIS.yaml --out DIR   (all: scripts/make-pair-figures.sh)
 pair:
   platelet_1: {polygon: [[0.28, 0.00], [0.17, 0.21], [-0.05, 0.29], [-0.25, 0.14], [-0.27, -0.09], [-0.10, -0.26], [0.15, -0.24]], polygon_unit: um, thickness: 0.06 um}   # B
   platelet_2: {polygon: [[0.27, 0.05], [0.03, 0.30], [-0.24, 0.09], [-0.17, -0.23], [0.14, -0.25]], polygon_unit: um, thickness: 0.06 um}   # C
+  spin_1: 320 deg
+  offset: [-0.03, 0]   # um
   theta_deg: {from: 0, to: 20, count: 201}
   gap_nm: [1.0]
 medium:

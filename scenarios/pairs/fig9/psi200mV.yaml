@@ -1,7 +1,7 @@
 # Paper Figure 9: normal response (DL, vdW, mechanical and net force) between platelets A and C,
-# theta = 0, d_n 0.5-5 nm in 0.025 nm steps, mechanical cut-off gap d_m = 1.0 nm,
-# K_n = 60 N/m, N_x = 8 bands. This series: variant, not in the paper: psi0 = 200 mV (Table 1's
-# value), otherwise the 2.1 medium.
+# theta = 0, d_n 0.5-5 nm in 0.025 nm steps, mechanical cut-off gap d_m = 1.0 nm, K_n = 60 N/m,
+# N_x = 8 bands. This series: variant, not in the paper: psi0 = 200 mV (Table 1's value),
+# otherwise the 2.1 medium.
 # Platelet 1 = A (4 edges, upper, tilted by theta), platelet 2 = C (5 edges, lower),
 # vertex lists as in tests/support/platelets.hpp, 0.06 um thick.
 # Run: build/tools/claydem pair THIS.yaml --out DIR   (all: scripts/make-pair-figures.sh)

@@ -1,7 +1,6 @@
 // `claydem pair` end to end (SPEC 12): the CSV's columns and rows match the library, bad
 // input exits with status 2 and writes nothing.
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -25,8 +24,10 @@ struct CliRun {
 };
 
 CliRun runCli(const std::string& args) {
-  const fs::path errFile = fs::temp_directory_path() / ("claydem_cli_err_" + std::to_string(::getpid()));
-  const std::string command = std::string(CLAYDEM_CLI_PATH) + " " + args + " 2> " + errFile.string() + " > /dev/null";
+  const fs::path errFile =
+      fs::temp_directory_path() / ("claydem_cli_err_" + std::to_string(::getpid()));
+  const std::string command =
+      std::string(CLAYDEM_CLI_PATH) + " " + args + " 2> " + errFile.string() + " > /dev/null";
   const int raw = std::system(command.c_str());
   CliRun r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -39,7 +40,8 @@ CliRun runCli(const std::string& args) {
 }
 
 fs::path freshDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("claydem_cli_" + name + "_" + std::to_string(::getpid()));
+  const fs::path d =
+      fs::temp_directory_path() / ("claydem_cli_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   return d;
 }
@@ -66,9 +68,10 @@ TEST(CliPair, WritesTheSpecColumnsAndTheLibraryValues) {
   ASSERT_EQ(r.status, 0) << r.err;
   const auto rows = readCsv(out / "pair.csv");
   ASSERT_EQ(rows.size(), 1u + 3 * 4);
-  const std::vector<std::string> header = {
-      "theta_deg", "gap_nm", "F_dl_N", "F_vdw_N", "F_mech_N", "F_net_N", "F1x_N", "F1y_N", "F1z_N",
-      "M1x_Nm", "M1y_Nm", "M1z_Nm", "F2x_N", "F2y_N", "F2z_N", "M2x_Nm", "M2y_Nm", "M2z_Nm"};
+  const std::vector<std::string> header = {"theta_deg", "gap_nm", "F_dl_N", "F_vdw_N", "F_mech_N",
+                                           "F_net_N",   "F1x_N",  "F1y_N",  "F1z_N",   "M1x_Nm",
+                                           "M1y_Nm",    "M1z_Nm", "F2x_N",  "F2y_N",   "F2z_N",
+                                           "M2x_Nm",    "M2y_Nm", "M2z_Nm"};
   EXPECT_EQ(rows[0], header);
 
   engine::Diagnostics diagnostics(kInput);
@@ -88,7 +91,8 @@ TEST(CliPair, WritesTheSpecColumnsAndTheLibraryValues) {
   for (size_t i = 1; i < rows.size(); ++i) {
     ASSERT_EQ(rows[i].size(), header.size());
     const double net = std::stod(rows[i][5]);
-    EXPECT_NEAR(net, std::stod(rows[i][2]) + std::stod(rows[i][3]) + std::stod(rows[i][4]), 1e-9 * std::abs(net) + 1e-30);
+    EXPECT_NEAR(net, std::stod(rows[i][2]) + std::stod(rows[i][3]) + std::stod(rows[i][4]),
+                1e-9 * std::abs(net) + 1e-30);
     EXPECT_EQ(std::stod(rows[i][8]), net);
     EXPECT_NEAR(std::stod(rows[i][14]), -net, 1e-12 * std::abs(net) + 1e-30);
   }
@@ -103,7 +107,8 @@ TEST(CliPair, BadInputExitsWithTwoAndWritesNothing) {
   {
     std::ofstream f(input);
     f << "pair:\n"
-         "  platelet_1: {polygon: [[0, 0], [1, 0], [0.2, 0.2], [0, 1]], polygon_unit: um, thickness: -0.06 um}\n"
+         "  platelet_1: {polygon: [[0, 0], [1, 0], [0.2, 0.2], [0, 1]], polygon_unit: um, "
+         "thickness: -0.06 um}\n"
          "  platelet_2: {polygon: [[0, 0], [1, 0], [0, 1]], polygon_unit: um, thikness: 0.06 um}\n"
          "  theta_deg: [0]\n"
          "  gap_nm: [1]\n";

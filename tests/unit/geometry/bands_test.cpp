@@ -13,7 +13,7 @@ namespace {
 
 SmallPolygon heptagon() {
   SmallPolygon p;
-  const double pts[7][2] = {{280, 0}, {170, 210}, {-50, 290}, {-250, 140},
+  const double pts[7][2] = {{280, 0},    {170, 210},   {-50, 290}, {-250, 140},
                             {-270, -90}, {-100, -260}, {150, -240}};
   for (auto& v : pts) p.push({v[0], v[1]});
   return p;
@@ -75,7 +75,8 @@ TEST(Bands, BandAreasAndCentroidsAreExactForAnyCount) {
         auto chord = [&](double x) { return testing::polygonChord(p, x).length(); };
         const double ref = testing::integrateRelative(chord, b.xa, b.xb, 1e-13, 4);
         EXPECT_NEAR(b.area, ref, 1e-9 * ref + 1e-9);
-        const double refX = testing::integrateRelative([&](double x) { return x * chord(x); }, b.xa, b.xb, 1e-13, 4);
+        const double refX = testing::integrateRelative([&](double x) { return x * chord(x); }, b.xa,
+                                                       b.xb, 1e-13, 4);
         EXPECT_NEAR(b.cx, refX / ref, 1e-7);
         EXPECT_GE(b.cx, b.xa - 1e-9);
         EXPECT_LE(b.cx, b.xb + 1e-9);

@@ -45,14 +45,18 @@ TEST(PairFrame, PairSweepGeometryHasTheDocumentedAxes) {
     EXPECT_NEAR((f.n1 - Vec3(std::sin(t), 0, std::cos(t))).norm(), 0, 1e-12);
     EXPECT_NEAR((f.n2 - Vec3::UnitZ()).norm(), 0, 1e-12);
     EXPECT_NEAR((f.z - Vec3(std::sin(t / 2), 0, std::cos(t / 2))).norm(), 0, 1e-12);
-    if (theta > 0) EXPECT_NEAR((f.y - Vec3::UnitY()).norm(), 0, 1e-12);
+    if (theta > 0) {
+      EXPECT_NEAR((f.y - Vec3::UnitY()).norm(), 0, 1e-12);
+    }
     EXPECT_NEAR(f.x.cross(f.y).dot(f.z), 1.0, 1e-12);
     EXPECT_NEAR(f.cosHalf, std::cos(t / 2), 1e-12);
     EXPECT_FALSE(f.facet1IsTop);
     EXPECT_TRUE(f.facet2IsTop);
     EXPECT_NEAR(f.plane2, 0.0, 1e-12);  // platelet 2's upper facet lies in z = 0
     // h decreases towards +x, where platelet 1's lowest vertex is.
-    if (theta > 0) EXPECT_LT(f.hSlope, 0);
+    if (theta > 0) {
+      EXPECT_LT(f.hSlope, 0);
+    }
   }
 }
 
@@ -62,8 +66,10 @@ TEST(PairFrame, MidPlaneBisectsAndGapMatchesFacetPlanes) {
   const Prism a = testing::plateletA(), b = testing::plateletB();
   for (int trial = 0; trial < 50; ++trial) {
     Pose p1, p2;
-    p1.orientation = Quat(Eigen::AngleAxisd(angle(rng), Vec3(unit(rng), unit(rng), unit(rng)).normalized()));
-    p2.orientation = Quat(Eigen::AngleAxisd(angle(rng), Vec3(unit(rng), unit(rng), unit(rng)).normalized()));
+    p1.orientation =
+        Quat(Eigen::AngleAxisd(angle(rng), Vec3(unit(rng), unit(rng), unit(rng)).normalized()));
+    p2.orientation =
+        Quat(Eigen::AngleAxisd(angle(rng), Vec3(unit(rng), unit(rng), unit(rng)).normalized()));
     p1.position = Vec3(100 * unit(rng), 100 * unit(rng), 300 + 100 * unit(rng));
     p2.position = Vec3(100 * unit(rng), 100 * unit(rng), 100 * unit(rng));
     const PairFrame f = computePairFrame(a, p1, b, p2);
@@ -75,8 +81,10 @@ TEST(PairFrame, MidPlaneBisectsAndGapMatchesFacetPlanes) {
     // The facing facets: platelet 1's on its -n1 side, platelet 2's on its +n2 side, with
     // n1 and n2 oriented towards +z.
     const int n1 = a.edgeCount(), n2 = b.edgeCount();
-    EXPECT_NEAR(f.n1.dot(p1.toWorld(a.vertices()[f.facet1IsTop ? n1 : 0]) - p1.position), -0.5 * a.thickness(), 1e-9);
-    EXPECT_NEAR(f.n2.dot(p2.toWorld(b.vertices()[f.facet2IsTop ? n2 : 0]) - p2.position), 0.5 * b.thickness(), 1e-9);
+    EXPECT_NEAR(f.n1.dot(p1.toWorld(a.vertices()[f.facet1IsTop ? n1 : 0]) - p1.position),
+                -0.5 * a.thickness(), 1e-9);
+    EXPECT_NEAR(f.n2.dot(p2.toWorld(b.vertices()[f.facet2IsTop ? n2 : 0]) - p2.position),
+                0.5 * b.thickness(), 1e-9);
     for (int k = 0; k < 5; ++k) {
       const double x = 300 * unit(rng), y = 300 * unit(rng);
       const Vec3 p = f.toWorld(x, y);

@@ -98,7 +98,8 @@ TEST(PolygonClip, RandomConvexPolygonsMatchChordIntegration) {
   int nonEmpty = 0;
   for (int trial = 0; trial < 200; ++trial) {
     const SmallPolygon a = randomConvex(rng, Vec2::Zero(), 1.0, 3 + trial % 14);
-    const SmallPolygon b = randomConvex(rng, Vec2(shift(rng), shift(rng)), 0.9, 3 + (trial * 7) % 16);
+    const SmallPolygon b =
+        randomConvex(rng, Vec2(shift(rng), shift(rng)), 0.9, 3 + (trial * 7) % 16);
     const SmallPolygon i = intersectConvex(a, b);
     const double expected = referenceOverlapArea(a, b);
     EXPECT_NEAR(area(i), expected, 1e-9) << trial;

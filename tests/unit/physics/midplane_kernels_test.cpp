@@ -51,8 +51,8 @@ physics::MediumParams figureMedium() {  // paper 2.1 defaults for Figures 4-8
 void expectWrenchNear(const Wrench& a, const Wrench& b, const Vec3& about, double lengthScale,
                       double tol, const std::string& what) {
   const double f = std::max(a.force.norm(), b.force.norm());
-  EXPECT_LE((a.force - b.force).norm(), tol * f) << what << " force " << a.force.transpose()
-                                                 << " vs " << b.force.transpose();
+  EXPECT_LE((a.force - b.force).norm(), tol * f)
+      << what << " force " << a.force.transpose() << " vs " << b.force.transpose();
   EXPECT_LE((a.momentAbout(about) - b.momentAbout(about)).norm(), tol * f * lengthScale)
       << what << " moment " << a.momentAbout(about).transpose() << " vs "
       << b.momentAbout(about).transpose();
@@ -60,7 +60,8 @@ void expectWrenchNear(const Wrench& a, const Wrench& b, const Vec3& about, doubl
 
 double slabSlab(double A, double S, double h, double t1, double t2) {
   return A * S / (6 * std::numbers::pi) *
-         (std::pow(h, -3) - std::pow(h + t1, -3) - std::pow(h + t2, -3) + std::pow(h + t1 + t2, -3));
+         (std::pow(h, -3) - std::pow(h + t1, -3) - std::pow(h + t2, -3) +
+          std::pow(h + t1 + t2, -3));
 }
 
 TEST(MidplaneKernels, ParallelFullOverlapMatchesPlateFormulasForAnyBandCount) {
@@ -74,16 +75,20 @@ TEST(MidplaneKernels, ParallelFullOverlapMatchesPlateFormulasForAnyBandCount) {
       const Pair p = makePair(a, a, 0.0, 0.0, Vec2::Zero(), gap);
       ASSERT_NEAR(geometry::area(p.frame.overlap), S, 1e-9 * S);
       const double h = gap + shift;
-      const double expectedDl = 2 * medium.params().ionDensity * medium.kT() *
-                                medium.poissonBoltzmann().excessPressure(0.5 * medium.debyeKappa() * h) * S;
-      const double expectedVdw = slabSlab(medium.params().hamaker, S, h, a.thickness(), a.thickness());
+      const double expectedDl =
+          2 * medium.params().ionDensity * medium.kT() *
+          medium.poissonBoltzmann().excessPressure(0.5 * medium.debyeKappa() * h) * S;
+      const double expectedVdw =
+          slabSlab(medium.params().hamaker, S, h, a.thickness(), a.thickness());
       const Wrench exactDl = physics::doubleLayerExact(p.frame, p.pieces, dl, shift);
-      const Wrench exactVdw = physics::vanDerWaalsExact(p.frame, p.pieces, vdw, a.thickness(), shift);
+      const Wrench exactVdw =
+          physics::vanDerWaalsExact(p.frame, p.pieces, vdw, a.thickness(), shift);
       EXPECT_NEAR(exactDl.force.z(), expectedDl, 1e-9 * expectedDl);
       EXPECT_NEAR(exactVdw.force.z(), -expectedVdw, 1e-9 * expectedVdw);
       for (int n : {1, 8, 4096}) {
         const Wrench bandDl = physics::doubleLayerBands(p.frame, p.pieces, n, dl, shift);
-        const Wrench bandVdw = physics::vanDerWaalsBands(p.frame, p.pieces, n, vdw, a.thickness(), shift);
+        const Wrench bandVdw =
+            physics::vanDerWaalsBands(p.frame, p.pieces, n, vdw, a.thickness(), shift);
         EXPECT_NEAR(bandDl.force.z(), expectedDl, 1e-9 * expectedDl) << n;
         EXPECT_NEAR(bandVdw.force.z(), -expectedVdw, 1e-9 * expectedVdw) << n;
         // Parallel plates: the resultant acts through the overlap's centroid above the axis.
@@ -115,7 +120,7 @@ geometry::Prism shape(int which, int pick) {
 }
 
 TEST(MidplaneKernels, InclinedExactMatchesBruteForceQuadrature) {
-  const Case cases[] = {{0, 0.5, 1.0, 0.0}, {0, 3.0, 0.9, 0.2}, {1, 10.0, 2.0, 0.0},
+  const Case cases[] = {{0, 0.5, 1.0, 0.0}, {0, 3.0, 0.9, 0.2},  {1, 10.0, 2.0, 0.0},
                         {2, 1.0, 3.0, 0.0}, {1, 30.0, 0.9, 0.5}, {0, 60.0, 1.5, 0.0},
                         {2, 73.0, 1.0, 0.1}};
   for (double concentration : {0.0015, 0.64}) {
@@ -128,13 +133,15 @@ TEST(MidplaneKernels, InclinedExactMatchesBruteForceQuadrature) {
       const Pair p = makePair(a, b, c.thetaDeg * kDeg, 17 * kDeg, Vec2(40, -25), c.gap);
       ASSERT_FALSE(p.frame.overlap.empty());
       const physics::VanDerWaalsSlabLadder vdw(mp.hamaker, b.thickness());
-      const std::string what = "theta " + std::to_string(c.thetaDeg) + " n " + std::to_string(concentration);
+      const std::string what =
+          "theta " + std::to_string(c.thetaDeg) + " n " + std::to_string(concentration);
       if (c.thetaDeg <= 30) {
         const Wrench exact = physics::doubleLayerExact(p.frame, p.pieces, dl, c.shift);
         const Wrench reference = testing::referenceDoubleLayer(p.frame, dl, c.shift);
         expectWrenchNear(exact, reference, p.pose1.position, 500, 1e-6, "dl " + what);
       }
-      const Wrench exact = physics::vanDerWaalsExact(p.frame, p.pieces, vdw, a.thickness(), c.shift);
+      const Wrench exact =
+          physics::vanDerWaalsExact(p.frame, p.pieces, vdw, a.thickness(), c.shift);
       const Wrench reference =
           testing::referenceVanDerWaals(p.frame, mp.hamaker, a.thickness(), b.thickness(), c.shift);
       expectWrenchNear(exact, reference, p.pose1.position, 500, 1e-6, "vdw " + what);
@@ -165,13 +172,15 @@ TEST(MidplaneKernels, BandSumsMatchTheirDefinition) {
       auto chord = [&](double x) { return testing::overlapChord(p.frame, x).length(); };
       const double area = testing::integrateRelative(chord, xa, xb, 1e-12);
       if (area <= 0) continue;
-      const double cx = testing::integrateRelative([&](double x) { return x * chord(x); }, xa, xb, 1e-12) / area;
+      const double cx =
+          testing::integrateRelative([&](double x) { return x * chord(x); }, xa, xb, 1e-12) / area;
       dlForce += area * dl.pressure(p.frame.gapAt(cx));
       // l_i times the x-integral of Phi over the band, Phi = int f dD / cos(theta/2).
       auto phi = [&](double x) {
         const double d = c * p.frame.gapAt(x);
-        return testing::integrateRelative(
-                   [&](double s) { return vdw.value(0, s); }, d, d + a.thickness(), 1e-12, 8) / c;
+        return testing::integrateRelative([&](double s) { return vdw.value(0, s); }, d,
+                                          d + a.thickness(), 1e-12, 8) /
+               c;
       };
       vdwForce += area / w * testing::integrateRelative(phi, xa, xb, 1e-10, 16);
     }
@@ -190,13 +199,15 @@ TEST(MidplaneKernels, BandsConvergeToExactLikeInverseSquare) {
   const physics::VanDerWaalsSlabLadder vdw(medium.params().hamaker, b.thickness());
   const Pair p = makePair(a, b, 5 * kDeg, 17 * kDeg, Vec2(40, -25), 1.0);
   const double exactDl = physics::doubleLayerExact(p.frame, p.pieces, dl, 0).force.norm();
-  const double exactVdw = physics::vanDerWaalsExact(p.frame, p.pieces, vdw, a.thickness(), 0).force.norm();
+  const double exactVdw =
+      physics::vanDerWaalsExact(p.frame, p.pieces, vdw, a.thickness(), 0).force.norm();
   double previousDl = 0, previousVdw = 0;
   for (int n : {64, 128, 256, 512, 1024}) {
     const double errDl =
         std::abs(physics::doubleLayerBands(p.frame, p.pieces, n, dl, 0).force.norm() - exactDl);
     const double errVdw = std::abs(
-        physics::vanDerWaalsBands(p.frame, p.pieces, n, vdw, a.thickness(), 0).force.norm() - exactVdw);
+        physics::vanDerWaalsBands(p.frame, p.pieces, n, vdw, a.thickness(), 0).force.norm() -
+        exactVdw);
     if (previousDl > 0) {
       EXPECT_NEAR(std::log2(previousDl / errDl), 2.0, 0.35) << "dl at N = " << n;
       EXPECT_NEAR(std::log2(previousVdw / errVdw), 2.0, 0.35) << "vdw at N = " << n;

@@ -69,8 +69,10 @@ TEST(PairInteraction, NoColloidalForceBeyondTheCutoff) {
   const Medium medium(MediumParams::paperTable1(0.0015));
   InteractionParams params;
   const Pose pose2 = engine::platelet2Pose(s.p2);
-  const PairForces inside = evaluate(s, engine::platelet1Pose(s.p1, 0, 0, Vec2::Zero(), 9.99), pose2, medium, params);
-  const PairForces outside = evaluate(s, engine::platelet1Pose(s.p1, 0, 0, Vec2::Zero(), 10.01), pose2, medium, params);
+  const PairForces inside =
+      evaluate(s, engine::platelet1Pose(s.p1, 0, 0, Vec2::Zero(), 9.99), pose2, medium, params);
+  const PairForces outside =
+      evaluate(s, engine::platelet1Pose(s.p1, 0, 0, Vec2::Zero(), 10.01), pose2, medium, params);
   EXPECT_GT(inside.doubleLayer.force.norm(), 0);
   EXPECT_GT(inside.vanDerWaals.force.norm(), 0);
   EXPECT_EQ(outside.force1.norm(), 0);
@@ -84,11 +86,15 @@ TEST(PairInteraction, ColloidalForcesFreezeBelowTheMechanicalGap) {
   const Pose pose2 = engine::platelet2Pose(s.p2);
   const Vec2 offset(-150, 0);  // platelet 1's lowest vertex lies over platelet 2's facet
   for (double theta : {0.0, 4.0 * kDeg}) {
-    const PairForces atGap = evaluate(s, engine::platelet1Pose(s.p1, theta, 0.2, offset, params.mechanicalGap), pose2, medium, params);
-    const PairForces below = evaluate(s, engine::platelet1Pose(s.p1, theta, 0.2, offset, 0.4), pose2, medium, params);
+    const PairForces atGap =
+        evaluate(s, engine::platelet1Pose(s.p1, theta, 0.2, offset, params.mechanicalGap), pose2,
+                 medium, params);
+    const PairForces below =
+        evaluate(s, engine::platelet1Pose(s.p1, theta, 0.2, offset, 0.4), pose2, medium, params);
     InteractionParams noGap = params;
     noGap.mechanicalGap = 0;
-    const PairForces unshifted = evaluate(s, engine::platelet1Pose(s.p1, theta, 0.2, offset, 0.4), pose2, medium, noGap);
+    const PairForces unshifted =
+        evaluate(s, engine::platelet1Pose(s.p1, theta, 0.2, offset, 0.4), pose2, medium, noGap);
     EXPECT_LT(atGap.mechanical.force.norm(), 1e-6);  // d_n = d_m up to GJK round-off
     EXPECT_GT(below.mechanical.force.z(), 0);
     // Parallel platelets: every separation is shifted back by exactly d_m - d_n, so the
@@ -96,8 +102,10 @@ TEST(PairInteraction, ColloidalForcesFreezeBelowTheMechanicalGap) {
     // platelet down changes h by cos(theta)/cos(theta/2) times as much, so the forces
     // stay within O(theta^2) of their values at d_m.
     const double tol = theta == 0 ? 1e-12 : 2e-3;
-    EXPECT_NEAR((below.doubleLayer.force - atGap.doubleLayer.force).norm(), 0, tol * atGap.doubleLayer.force.norm());
-    EXPECT_NEAR((below.vanDerWaals.force - atGap.vanDerWaals.force).norm(), 0, tol * atGap.vanDerWaals.force.norm());
+    EXPECT_NEAR((below.doubleLayer.force - atGap.doubleLayer.force).norm(), 0,
+                tol * atGap.doubleLayer.force.norm());
+    EXPECT_NEAR((below.vanDerWaals.force - atGap.vanDerWaals.force).norm(), 0,
+                tol * atGap.vanDerWaals.force.norm());
     // Without the rule the attraction at 0.4 nm would be over twice as large.
     EXPECT_GT(unshifted.vanDerWaals.force.norm(), 2 * atGap.vanDerWaals.force.norm());
   }
@@ -132,18 +140,22 @@ TEST(PairInteraction, LargeAnglesUseTheCuboidAndSkipOptionsApply) {
   const Medium medium(MediumParams::paperTable1(0.16));
   const Pose pose2 = engine::platelet2Pose(s.p2);
   InteractionParams params;
-  const PairForces below = evaluate(s, engine::platelet1Pose(s.p1, 72 * kDeg, 0, Vec2::Zero(), 1.0), pose2, medium, params);
-  const PairForces above = evaluate(s, engine::platelet1Pose(s.p1, 74 * kDeg, 0, Vec2::Zero(), 1.0), pose2, medium, params);
+  const PairForces below = evaluate(s, engine::platelet1Pose(s.p1, 72 * kDeg, 0, Vec2::Zero(), 1.0),
+                                    pose2, medium, params);
+  const PairForces above = evaluate(s, engine::platelet1Pose(s.p1, 74 * kDeg, 0, Vec2::Zero(), 1.0),
+                                    pose2, medium, params);
   EXPECT_FALSE(below.vdwCuboid);
   EXPECT_TRUE(above.vdwCuboid);
   EXPECT_LT(above.vanDerWaals.force.z(), 0);  // attractive: pulls platelet 1 down
   params.skipVdwFrom = 10 * kDeg;
   params.skipVdwTo = 80 * kDeg;
   params.skipDoubleLayerAbove = 10 * kDeg;
-  const PairForces skipped = evaluate(s, engine::platelet1Pose(s.p1, 45 * kDeg, 0, Vec2::Zero(), 1.0), pose2, medium, params);
+  const PairForces skipped = evaluate(
+      s, engine::platelet1Pose(s.p1, 45 * kDeg, 0, Vec2::Zero(), 1.0), pose2, medium, params);
   EXPECT_EQ(skipped.vanDerWaals.force.norm(), 0);
   EXPECT_EQ(skipped.doubleLayer.force.norm(), 0);
-  const PairForces kept = evaluate(s, engine::platelet1Pose(s.p1, 5 * kDeg, 0, Vec2::Zero(), 1.0), pose2, medium, params);
+  const PairForces kept = evaluate(s, engine::platelet1Pose(s.p1, 5 * kDeg, 0, Vec2::Zero(), 1.0),
+                                   pose2, medium, params);
   EXPECT_GT(kept.vanDerWaals.force.norm(), 0);
   EXPECT_GT(kept.doubleLayer.force.norm(), 0);
 }

@@ -4,7 +4,6 @@
 // plane, the printed closed form, the choice of E, A, F, I, the point-mass limit and the
 // moment transport. Internal units: nm, zJ, pN, pN nm.
 #include "physics/laws/van_der_waals_cuboid.hpp"
-#include "physics/laws/separation_floor.hpp"
 
 #include <gtest/gtest.h>
 
@@ -19,6 +18,7 @@
 
 #include "geometry/convex_polygon.hpp"
 #include "geometry/prism.hpp"
+#include "physics/laws/separation_floor.hpp"
 #include "physics/units.hpp"
 
 namespace claydem::physics {
