@@ -95,4 +95,16 @@ std::string pairSweepCsv(const std::vector<PairSweepRow>& rows) {
   return out;
 }
 
+std::string pairSweepDetailsCsv(const std::vector<PairSweepRow>& rows) {
+  std::string out = "theta_deg,gap_nm,net_distance_nm,pair_theta_deg,vdw_scheme\n";
+  char buffer[160];
+  for (const PairSweepRow& row : rows) {
+    std::snprintf(buffer, sizeof buffer, "%.12g,%.12g,%.12g,%.12g,%s\n", row.theta / units::kDegree,
+                  row.gap / units::kNanometre, row.forces.netDistance / units::kNanometre,
+                  row.forces.theta / units::kDegree, row.forces.vdwCuboid ? "cuboid" : "midplane");
+    out += buffer;
+  }
+  return out;
+}
+
 }  // namespace claydem::engine

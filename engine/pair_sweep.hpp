@@ -35,4 +35,9 @@ std::vector<PairSweepRow> runPairSweep(const PairSweepConfig& config);
 // force and torque (about its own centroid) on each platelet, SI units.
 std::string pairSweepCsv(const std::vector<PairSweepRow>& rows);
 
+// Per-row details that pair.csv (fixed by SPEC 12) does not carry: the net distance d_n
+// (equal to the gap only when platelet 1's lowest vertex lies over platelet 2), the pair
+// angle theta and which van der Waals scheme applied (midplane or cuboid).
+std::string pairSweepDetailsCsv(const std::vector<PairSweepRow>& rows);
+
 }  // namespace claydem::engine

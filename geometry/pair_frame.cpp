@@ -18,17 +18,17 @@ Vec3 anyNormalTo(const Vec3& z) {
 }
 
 // One facet of a prism (body z = -t/2 or +t/2), placed and projected onto the mid-plane.
-SmallPolygon projectFacet(const Prism& prism, const Pose& pose, bool top, const PairFrame& frame) {
+void projectFacet(const Prism& prism, const Pose& pose, bool top, const PairFrame& frame,
+                  SmallPolygon& out) {
   const auto& vertices = prism.vertices();
   const int n = prism.edgeCount();
-  SmallPolygon out;
+  const Mat3 rotation = pose.orientation.toRotationMatrix();
+  out.size = 0;
   for (int i = 0; i < n; ++i) {
-    const Vec3 world = pose.toWorld(vertices[top ? i + n : i]);
-    const Vec3 rel = world - frame.origin;
+    const Vec3 rel = pose.position + rotation * vertices[top ? i + n : i] - frame.origin;
     out.push(Vec2(rel.dot(frame.x), rel.dot(frame.y)));
   }
   makeCounterClockwise(out);
-  return out;
 }
 
 }  // namespace
@@ -79,9 +79,9 @@ PairFrame computePairFrame(const Prism& prism1, const Pose& pose1, const Prism& 
   f.h0 = s1 - s2;
   f.hSlope = -n1.dot(f.x) / c1z + n2.dot(f.x) / c2z;
 
-  f.facet1 = projectFacet(prism1, pose1, f.facet1IsTop, f);
-  f.facet2 = projectFacet(prism2, pose2, f.facet2IsTop, f);
-  f.overlap = intersectConvex(f.facet1, f.facet2);
+  projectFacet(prism1, pose1, f.facet1IsTop, f, f.facet1);
+  projectFacet(prism2, pose2, f.facet2IsTop, f, f.facet2);
+  intersectConvex(f.facet1, f.facet2, f.overlap);
   return f;
 }
 

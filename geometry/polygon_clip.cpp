@@ -32,7 +32,8 @@ void simplify(SmallPolygon& polygon, double tolerance) {
       const Vec2& next = polygon[(i + 1) % m];
       const Vec2 a = polygon[i] - prev;
       const Vec2 b = next - polygon[i];
-      if (std::abs(cross(a, b)) <= 1e-12 * a.norm() * b.norm()) {
+      const double c = cross(a, b);
+      if (c * c <= 1e-24 * a.squaredNorm() * b.squaredNorm()) {
         changed = true;
         continue;
       }
@@ -89,6 +90,11 @@ void makeCounterClockwise(SmallPolygon& polygon) {
 
 SmallPolygon intersectConvex(const SmallPolygon& subject, const SmallPolygon& clip) {
   SmallPolygon result;
+  intersectConvex(subject, clip, result);
+  return result;
+}
+
+void intersectConvex(const SmallPolygon& subject, const SmallPolygon& clip, SmallPolygon& result) {
   SmallPolygon scratch;
   double scale = 0;
   for (int i = 0; i < subject.size; ++i) scale = std::max(scale, subject[i].cwiseAbs().maxCoeff());
@@ -120,7 +126,6 @@ SmallPolygon intersectConvex(const SmallPolygon& subject, const SmallPolygon& cl
   if (current != &result) copyPolygon(result, *current);
   simplify(result, 1e-12 * std::max(scale, 1.0));
   if (result.size < 3 || area(result) <= 1e-24 * std::max(scale * scale, 1.0)) result.size = 0;
-  return result;
 }
 
 }  // namespace claydem::geometry

@@ -37,5 +37,7 @@ void makeCounterClockwise(SmallPolygon& polygon);
 // subject clipped by each edge of the convex clip polygon), counter-clockwise, with
 // repeated and collinear vertices removed. Empty (size < 3) if the overlap has no area.
 SmallPolygon intersectConvex(const SmallPolygon& subject, const SmallPolygon& clip);
+// The same, written into `out` (must not alias the inputs); avoids copying the arrays.
+void intersectConvex(const SmallPolygon& subject, const SmallPolygon& clip, SmallPolygon& out);
 
 }  // namespace claydem::geometry

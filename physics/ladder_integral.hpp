@@ -51,33 +51,42 @@ struct GaussLegendre4 {
                                                      0.32607257743127307, 0.17392742256872693};
 };
 
-// int_0^a u^j T_level(h0 + p u) du by the rule R (exact for polynomials of degree 2 R::kSize - 1).
-template <class Rule, int J, class Ladder>
-std::array<double, J + 1> ruleMoments(const Ladder& ladder, int level, double h0, double p,
-                                      double a) {
+// Quadrature for a segment on which the separation changes by the fraction r <= 1 of the
+// kernel's smooth length. For T ~ h^-m the nearest singularity lies 2/r beyond the
+// segment's end in units of its half length (Bernstein ellipse rho = 1 + 2/r + ...), so an
+// n-point rule errs by ~rho^(-2n): 2 points suffice for r <= 2e-3, 4 for r <= 0.1 and 8 up
+// to r = 1 (errors below 1e-12). A kernel like exp(-2 zeta) over its smooth length obeys
+// the same bounds. Calls visit(u, weight) for each node of the chosen rule on [0, a].
+template <class Ladder, class Visit>
+void visitQuadratureNodes(const Ladder& ladder, double h0, double p, double a, Visit&& visit) {
+  const double h1 = h0 + p * a;
+  const double r = std::abs(p * a) / ladder.smoothLength(std::min(h0, h1));
+  auto run = [&](auto rule) {
+    using Rule = decltype(rule);
+    for (int i = 0; i < Rule::kSize; ++i) visit(a * Rule::kNodes[i], a * Rule::kWeights[i]);
+  };
+  if (r <= 2e-3) {
+    run(GaussLegendre2{});
+  } else if (r <= 0.1) {
+    run(GaussLegendre4{});
+  } else {
+    run(GaussLegendre8{});
+  }
+}
+
+// int_0^a u^j T_level(h0 + p u) du for j = 0..J by quadrature (visitQuadratureNodes).
+template <int J, class Ladder>
+std::array<double, J + 1> quadratureMoments(const Ladder& ladder, int level, double h0, double p,
+                                            double a) {
   std::array<double, J + 1> out{};
-  for (int i = 0; i < Rule::kSize; ++i) {
-    const double u = a * Rule::kNodes[i];
-    double term = a * Rule::kWeights[i] * ladder.value(level, h0 + p * u);
+  visitQuadratureNodes(ladder, h0, p, a, [&](double u, double weight) {
+    double term = weight * ladder.value(level, h0 + p * u);
     for (int j = 0; j <= J; ++j) {
       out[j] += term;
       term *= u;
     }
-  }
+  });
   return out;
-}
-
-// Quadrature for a segment on which the separation changes by the fraction r <= 1 of the
-// kernel's smooth length. The error of an n-point rule on u^j T(h0 + p u) is of order
-// C r^(2n - j) (C < 100 for T ~ h^-4): 2 points for r <= 1e-7, 4 for r <= 3e-3, else 8.
-template <int J, class Ladder>
-std::array<double, J + 1> quadratureMoments(const Ladder& ladder, int level, double h0, double p,
-                                            double a) {
-  const double h1 = h0 + p * a;
-  const double r = std::abs(p * a) / ladder.smoothLength(std::min(h0, h1));
-  if (r <= 1e-7) return ruleMoments<GaussLegendre2, J>(ladder, level, h0, p, a);
-  if (r <= 3e-3) return ruleMoments<GaussLegendre4, J>(ladder, level, h0, p, a);
-  return ruleMoments<GaussLegendre8, J>(ladder, level, h0, p, a);
 }
 
 // True when the segment is short enough (in separation) for quadrature rather than the

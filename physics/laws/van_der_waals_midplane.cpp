@@ -1,6 +1,7 @@
 #include "physics/laws/van_der_waals_midplane.hpp"
 
 #include <algorithm>
+#include <utility>
 
 #include "physics/ladder_integral.hpp"
 #include "physics/laws/separation_floor.hpp"
@@ -31,26 +32,61 @@ Wrench vanDerWaalsExact(const geometry::PairFrame& frame, const geometry::ChordP
   const double t1 = thickness1;
   double force = 0;               // integral of l Phi dx
   double mx = 0, my = 0, mz = 0;  // integral of (r - origin) f dV in local axes
-  using Levels = LadderLevels<VanDerWaalsSlabLadder>;
-  Levels nearStart{}, farStart{};
-  double dStart = 0;
+  // Ladder levels at piece ends, shared by adjacent pieces and evaluated only where a
+  // closed form needs them (the quadrature branch evaluates the kernel itself).
+  struct CachedLevels {
+    const VanDerWaalsSlabLadder* ladder;
+    double h = -1;
+    bool ready = false;
+    LadderLevels<VanDerWaalsSlabLadder> values{};
+    const LadderLevels<VanDerWaalsSlabLadder>& at(double where) {
+      if (!ready || where != h) {
+        values = ladder->levels(where);
+        h = where;
+        ready = true;
+      }
+      return values;
+    }
+  };
+  CachedLevels nearStart{&ladder}, farStart{&ladder}, nearEnd{&ladder}, farEnd{&ladder};
   for (int q = 0; q < pieces.size; ++q) {
     const geometry::ChordPiece& piece = pieces.pieces[q];
     const double d = piece.width();
     const DistanceProfile D = facetDistance(frame, piece.xa, d, shift);
-    if (q == 0 || D.start != dStart) {
-      nearStart = ladder.levels(D.start);
-      farStart = ladder.levels(D.start + t1);
-    }
-    const double dEnd = D.start + D.slope * d;
-    const Levels nearEnd = ladder.levels(dEnd), farEnd = ladder.levels(dEnd + t1);
-    const auto near1 = segmentMoments<2>(ladder, 1, D.start, D.slope, d, nearStart, nearEnd);
-    const auto far1 = segmentMoments<2>(ladder, 1, D.start + t1, D.slope, d, farStart, farEnd);
-    const auto near2 = segmentMoments<1>(ladder, 2, D.start, D.slope, d, nearStart, nearEnd);
-    const auto far2 = segmentMoments<1>(ladder, 2, D.start + t1, D.slope, d, farStart, farEnd);
-    dStart = dEnd;
-    nearStart = nearEnd;
-    farStart = farEnd;
+    // int_0^d u^j T_1(h0 + slope u) du (j <= 2) and u^j T_2 (j <= 1), in one pass over the
+    // quadrature nodes where quadrature applies.
+    struct Moments {
+      std::array<double, 3> t1{};
+      std::array<double, 2> t2{};
+    };
+    auto moments = [&](double h0, CachedLevels& start, CachedLevels& end) {
+      Moments m;
+      if (useQuadrature(ladder, h0, D.slope, d)) {
+        visitQuadratureNodes(ladder, h0, D.slope, d, [&](double u, double weight) {
+          const auto t = ladder.levels12(h0 + D.slope * u);
+          const double a1 = weight * t[0], a2 = weight * t[1];
+          m.t1[0] += a1;
+          m.t1[1] += a1 * u;
+          m.t1[2] += a1 * u * u;
+          m.t2[0] += a2;
+          m.t2[1] += a2 * u;
+        });
+        return m;
+      }
+      const auto& s0 = start.at(h0);
+      const auto& s1 = end.at(h0 + D.slope * d);
+      m.t1 = segmentMoments<2>(ladder, 1, h0, D.slope, d, s0, s1);
+      m.t2 = segmentMoments<1>(ladder, 2, h0, D.slope, d, s0, s1);
+      return m;
+    };
+    const Moments nearM = moments(D.start, nearStart, nearEnd);    // T_k(D)
+    const Moments farM = moments(D.start + t1, farStart, farEnd);  // T_k(D + t1)
+    const auto& near1 = nearM.t1;
+    const auto& far1 = farM.t1;
+    const auto& near2 = nearM.t2;
+    const auto& far2 = farM.t2;
+    std::swap(nearStart, nearEnd);
+    std::swap(farStart, farEnd);
     std::array<double, 3> phi;
     for (int j = 0; j < 3; ++j) phi[j] = (near1[j] - far1[j]) / c;
 

@@ -51,6 +51,14 @@ class VanDerWaalsSlabLadder {
     }
   }
 
+  // {T_1, T_2}(h), sharing the products (the mid-plane kernel needs both at every node).
+  std::array<double, 2> levels12(double h) const {
+    const double g = h + t_;
+    const double inv = 1.0 / (h * g);
+    const double st = scale_ * t_;
+    return {st * (h * h + h * g + g * g) * inv * inv * inv / 3.0, st * (h + g) * inv * inv / 6.0};
+  }
+
   // All levels at once, sharing the products.
   std::array<double, kMaxLevel + 1> levels(double h) const {
     const double t = t_;

@@ -63,6 +63,26 @@ void BM_FullPairEvaluation(benchmark::State& state) {
 }
 BENCHMARK(BM_FullPairEvaluation)->ArgsProduct({{0, 1, 2}, {0, 1}})->ArgNames({"pair", "bands8"});
 
+// As in a time step of the engine: the pair's history keeps the previous step's closest
+// features (PrismGjkCache), so the distance query is warm-started.
+void BM_FullPairEvaluationWarm(benchmark::State& state) {
+  Scene& s = scene(static_cast<int>(state.range(0)));
+  physics::InteractionParams params;
+  params.integration =
+      state.range(1) == 0 ? physics::Integration::Exact : physics::Integration::Bands;
+  geometry::PrismGjkCache cache;
+  for (auto _ : state) {
+    const geometry::ClosestPoints cp =
+        geometry::prismClosestPoints(s.h1, s.pose1, s.h2, s.pose2, &cache);
+    auto f = physics::evaluatePairStatic({&s.p1, s.pose1}, {&s.p2, s.pose2}, cp, s.medium, params);
+    benchmark::DoNotOptimize(f);
+  }
+  setLabel(state, static_cast<int>(state.range(0)));
+}
+BENCHMARK(BM_FullPairEvaluationWarm)
+    ->ArgsProduct({{0, 1, 2}, {0, 1}})
+    ->ArgNames({"pair", "bands8"});
+
 void BM_FullPairEvaluationBulletGjk(benchmark::State& state) {
   Scene& s = scene(static_cast<int>(state.range(0)));
   physics::InteractionParams params;
@@ -82,6 +102,16 @@ void BM_DistanceBulletGjk(benchmark::State& state) {
   setLabel(state, static_cast<int>(state.range(0)));
 }
 BENCHMARK(BM_DistanceBulletGjk)->DenseRange(0, 2)->ArgName("pair");
+
+void BM_DistancePrismWarm(benchmark::State& state) {
+  Scene& s = scene(static_cast<int>(state.range(0)));
+  geometry::PrismGjkCache cache;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(geometry::prismClosestPoints(s.h1, s.pose1, s.h2, s.pose2, &cache));
+  }
+  setLabel(state, static_cast<int>(state.range(0)));
+}
+BENCHMARK(BM_DistancePrismWarm)->DenseRange(0, 2)->ArgName("pair");
 
 void BM_DistancePrism(benchmark::State& state) {
   Scene& s = scene(static_cast<int>(state.range(0)));

@@ -83,6 +83,7 @@ int pairCommand(const std::vector<std::string>& args) {
     const auto rows = engine::runPairSweep(*config);
     engine::ensureDirectory(outDir);
     engine::writeFileAtomically(outDir + "/pair.csv", engine::pairSweepCsv(rows));
+    engine::writeFileAtomically(outDir + "/pair_details.csv", engine::pairSweepDetailsCsv(rows));
     engine::writeFileAtomically(outDir + "/resolved.yaml", resolvedPairYaml(*config));
     std::printf("claydem pair: %zu rows -> %s/pair.csv\n", rows.size(), outDir.c_str());
   } catch (const std::invalid_argument& e) {

@@ -97,6 +97,16 @@ TEST(CliPair, WritesTheSpecColumnsAndTheLibraryValues) {
     EXPECT_NEAR(std::stod(rows[i][14]), -net, 1e-12 * std::abs(net) + 1e-30);
   }
   EXPECT_TRUE(fs::exists(out / "resolved.yaml"));
+  const auto details = readCsv(out / "pair_details.csv");
+  ASSERT_EQ(details.size(), rows.size());
+  EXPECT_EQ(details[0], (std::vector<std::string>{"theta_deg", "gap_nm", "net_distance_nm",
+                                                  "pair_theta_deg", "vdw_scheme"}));
+  for (size_t i = 1; i < details.size(); ++i) {
+    EXPECT_EQ(details[i][0], rows[i][0]);
+    EXPECT_EQ(details[i][4], std::stod(details[i][0]) > 73 ? "cuboid" : "midplane");
+    // The net distance is never below the gap (the lowest vertex is `gap` above the plane).
+    EXPECT_GE(std::stod(details[i][2]), std::stod(details[i][1]) - 1e-9);
+  }
   fs::remove_all(out);
 }
 
