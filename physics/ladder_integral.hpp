@@ -19,6 +19,8 @@
 //   Levels levels(double h) const;               {T_0, ..., T_kMaxLevel}(h) in one evaluation
 //   double smoothLength(double h) const;         a separation increment, starting at h, over
 //                                                which GL8 integrates T_k times a cubic to 1e-12
+//   static constexpr double kClosedFormAbove;    closed form for |p a| above this fraction of
+//                                                the smooth length (<= 1), quadrature below
 #pragma once
 
 #include <array>
@@ -92,10 +94,14 @@ std::array<double, J + 1> quadratureMoments(const Ladder& ladder, int level, dou
 // True when the segment is short enough (in separation) for quadrature rather than the
 // closed form: the change of separation |p a| is below the kernel's smooth length at the
 // nearer end.
+// The closed form divides by p^(J+1): its terms exceed the result by about r^-(J+1),
+// r = |p a| / smoothLength, so it is used only above the ladder's kClosedFormAbove (1 for a
+// tabulated ladder, whose values carry interpolation errors near 1e-11; smaller for a ladder
+// in exact closed form).
 template <class Ladder>
 bool useQuadrature(const Ladder& ladder, double h0, double p, double a) {
   const double h1 = h0 + p * a;
-  return std::abs(p * a) <= ladder.smoothLength(std::min(h0, h1));
+  return std::abs(p * a) <= Ladder::kClosedFormAbove * ladder.smoothLength(std::min(h0, h1));
 }
 
 template <class Ladder>

@@ -26,6 +26,8 @@ namespace claydem::physics {
 class DoubleLayerLadder {
  public:
   static constexpr int kMaxLevel = 3;
+  // Tabulated levels carry ~1e-11 interpolation errors: closed form only where r >= 1.
+  static constexpr double kClosedFormAbove = 1.0;
 
   explicit DoubleLayerLadder(const Medium& medium)
       : table_(&medium.poissonBoltzmann()),

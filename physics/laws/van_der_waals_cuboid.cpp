@@ -17,7 +17,7 @@
 // h0 + p at the far end). With all three directions in closed form this is Eq. 12: the
 // signed sum of T_3 over the 8 vertices divided by p1 p2 p3. The closed form is 0/0 as
 // p -> 0 (an edge parallel to the plane, theta = 90 deg exactly): where the separation
-// changes by less than the kernel's smooth length along the direction (useQuadrature), that
+// changes by less than the kernel's smooth length along the direction, that
 // direction is integrated by 8-point Gauss-Legendre instead, evaluating the remaining
 // directions' integral at each node. Either branch is accurate, so the result is continuous
 // across the switch. The deepest level reached is T_4 (three closed-form directions, one of
@@ -68,7 +68,10 @@ BoxMoments boxMoments(const VanDerWaalsSlabLadder& ladder, int level, double h0,
     return out;
   }
   const double p = rates[d];
-  if (useQuadrature(ladder, h0, p, 1.0)) {
+  // Rates are >= 0, so h0 is the segment's lower end. The nested closed forms compound their
+  // cancellations, so this kernel keeps the strict switch p <= smoothLength(h0) (not the
+  // ladder's kClosedFormAbove) and the argument above holds.
+  if (p <= ladder.smoothLength(h0)) {
     // Nearly parallel direction: GL8 along u_d of the remaining directions' integral.
     for (int q = 0; q < GaussLegendre8::kSize; ++q) {
       const double u = GaussLegendre8::kNodes[q];

@@ -20,6 +20,9 @@ namespace claydem::physics {
 class VanDerWaalsSlabLadder {
  public:
   static constexpr int kMaxLevel = 4;
+  // The levels are exact rational expressions (a few ulps), so the closed form stays
+  // accurate (~1e-16 r^-3 < 1e-12) down to r = |p a| / h = 0.05.
+  static constexpr double kClosedFormAbove = 0.05;
 
   VanDerWaalsSlabLadder(double hamaker, double slabThickness)
       : scale_(hamaker / (2.0 * std::numbers::pi)), t_(slabThickness) {}
