@@ -14,7 +14,18 @@ for bench in bench_pair bench_distance; do
     --benchmark_report_aggregates_only=true --benchmark_format=json \
     --benchmark_out="$results/$bench.json" --benchmark_out_format=json >/dev/null
 done
-/usr/bin/python3 tools/bench/performance_report.py "$results"/*.json > docs/PERFORMANCE.md.tmp
+# Instruction counts per pair evaluation (repeatable on a noisy machine): two callgrind runs
+# of the fixed workload, N and 2N evaluations, differenced so that set-up cancels.
+if command -v valgrind >/dev/null && command -v callgrind_annotate >/dev/null; then
+  for mode in exact bands; do
+    for n in 2000 4000; do
+      valgrind --tool=callgrind --callgrind-out-file="$results/cg-$mode-$n.out" \
+        "$build_dir/tools/bench/bench_pair_profile" 3 "$n" "$mode" >/dev/null 2>&1
+      callgrind_annotate --threshold=100 --inclusive=yes "$results/cg-$mode-$n.out" > "$results/cg-$mode-$n.txt" 2>/dev/null
+    done
+  done
+fi
+/usr/bin/python3 tools/bench/performance_report.py "$results" > docs/PERFORMANCE.md.tmp
 mv docs/PERFORMANCE.md.tmp docs/PERFORMANCE.md
 rm -rf "$results"
 echo "wrote docs/PERFORMANCE.md"
