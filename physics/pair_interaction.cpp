@@ -36,12 +36,20 @@ double contactRadiusOf(const geometry::Prism& prism, ContactRadius choice) {
   return prism.equalVolumeSphereRadius();
 }
 
+// theta comes from rotated normals and carries round-off of order 1e-16 rad: an angle within
+// kAngleTolerance of a threshold counts as equal to it, so that an input of exactly 73 deg
+// is "not above" a 73 deg switch whatever the rounding.
+constexpr double kAngleTolerance = 1e-12;  // [rad]
+
+bool above(double theta, double threshold) { return theta > threshold + kAngleTolerance; }
+bool below(double theta, double threshold) { return theta < threshold - kAngleTolerance; }
+
 bool skipDoubleLayer(const InteractionParams& p, double theta) {
-  return p.skipDoubleLayerAbove >= 0 && theta > p.skipDoubleLayerAbove;
+  return p.skipDoubleLayerAbove >= 0 && above(theta, p.skipDoubleLayerAbove);
 }
 
 bool skipVanDerWaals(const InteractionParams& p, double theta) {
-  return p.skipVdwFrom >= 0 && theta >= p.skipVdwFrom && theta <= p.skipVdwTo;
+  return p.skipVdwFrom >= 0 && !below(theta, p.skipVdwFrom) && !above(theta, p.skipVdwTo);
 }
 
 Wrench zeroWrench(const Vec3& reference) {
@@ -94,7 +102,7 @@ PairForces evaluatePairStatic(const PlacedPrism& platelet1, const PlacedPrism& p
     }
     if (!skipVanDerWaals(params, frame.theta)) {
       const VanDerWaalsSlabLadder ladder(medium.params().hamaker, prism2.thickness());
-      if (frame.theta > params.vdwSwitchAngle) {
+      if (above(frame.theta, params.vdwSwitchAngle)) {
         // SPEC 6: z = n2 pointing from platelet 2 to platelet 1; slab 2' under the facet of
         // platelet 2 that faces platelet 1.
         SlabPlane plane;
@@ -116,7 +124,7 @@ PairForces evaluatePairStatic(const PlacedPrism& platelet1, const PlacedPrism& p
   if (overlap > 0) {
     Vec3 normal = closest.normal;
     Vec3 point = 0.5 * (closest.pointOn1 + closest.pointOn2);
-    if (frame.theta < params.parallelTolerance && !frame.overlap.empty()) {
+    if (below(frame.theta, params.parallelTolerance) && !frame.overlap.empty()) {
       // Near-parallel facets: GJK's closest points are arbitrary on parallel faces; use the
       // mid-plane normal and the centroid of I (SPEC 8).
       normal = frame.z;

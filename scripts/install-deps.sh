@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libgmock-dev googletest
   libbenchmark-dev
   python3-matplotlib   # plots, run with /usr/bin/python3
+  python3-numpy python3-yaml  # the independent reference test (tests/reference)
 )
 
 missing=()

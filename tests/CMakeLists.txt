@@ -16,3 +16,9 @@ foreach(src IN LISTS CLAYDEM_TEST_SOURCES)
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endforeach()
+add_test(NAME PairReference.IndependentPythonImplementation COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reference/test_pair_reference.py $<TARGET_FILE:claydem>)
+set_tests_properties(PairReference.IndependentPythonImplementation PROPERTIES TIMEOUT 300)
+# Rows exactly at a switch angle: "exceeds" (SPEC 6) and "below" (SPEC 8) must hold whatever
+# the round-off in theta.
+add_test(NAME PairReference.SwitchAnglesExactly COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reference/test_pair_reference.py $<TARGET_FILE:claydem> --boundary)
+set_tests_properties(PairReference.SwitchAnglesExactly PROPERTIES TIMEOUT 300)
