@@ -52,17 +52,30 @@ Wrench doubleLayerExact(const geometry::PairFrame& frame, const geometry::ChordP
                         const DoubleLayerLadder& ladder, double shift) {
   double force = 0, momentX = 0, momentY = 0;
   if (pieces.size == 0) return midPlaneWrench(frame, 0, 0, 0);
-  // Separations at the piece boundaries (shared by adjacent pieces), with their ladders.
+  // The pressure falls like exp(-kappa h) (c ~ exp(-2 zeta)): a piece whose separations all
+  // exceed the overlap's smallest by 40 / kappa (zeta by 20) contributes below 1e-17 of the
+  // force and is skipped. h is linear in x, so its minimum over I is at one end.
+  const double hMin = std::max(std::min(frame.gapAt(pieces.xMin), frame.gapAt(pieces.xMax)) + shift,
+                               kMinSeparation);
+  const double hNegligible = hMin + 40.0 * ladder.debyeLength();
+  // Separations at the piece boundaries with their ladders, shared by adjacent pieces.
   double hStart = std::max(frame.gapAt(pieces.pieces[0].xa) + shift, kMinSeparation);
-  LadderLevels<DoubleLayerLadder> atStart = ladder.levels(hStart);
+  LadderLevels<DoubleLayerLadder> atStart{};
+  bool startReady = false;
   for (int q = 0; q < pieces.size; ++q) {
     const geometry::ChordPiece& piece = pieces.pieces[q];
     const double d = piece.width();
     const double rawEnd = frame.gapAt(piece.xb) + shift;
     const double hEnd = std::max(rawEnd, kMinSeparation);
+    if (std::min(hStart, hEnd) > hNegligible) {
+      hStart = hEnd;
+      startReady = false;
+      continue;
+    }
     const double slope = (hEnd == rawEnd && hStart == frame.gapAt(piece.xa) + shift)
                              ? frame.hSlope
                              : (hEnd - hStart) / d;
+    if (!startReady) atStart = ladder.levels(hStart);
     const LadderLevels<DoubleLayerLadder> atEnd = ladder.levels(hEnd);
     // Along the piece, u = x - xa in [0, d]: h = h(xa) + shift + hSlope u.
     const auto m = segmentMoments<2>(ladder, 0, hStart, slope, d, atStart, atEnd);
@@ -80,6 +93,7 @@ Wrench doubleLayerExact(const geometry::PairFrame& frame, const geometry::ChordP
     momentY += q0 * m[0] + q1 * m[1] + q2 * m[2];
     hStart = hEnd;
     atStart = atEnd;
+    startReady = true;
   }
   return midPlaneWrench(frame, force, momentX, momentY);
 }

@@ -38,6 +38,8 @@ class DoubleLayerLadder {
   double value(int level, double h) const;
   std::array<double, kMaxLevel + 1> levels(double h) const;
   double smoothLength(double h) const;
+  // 1 / kappa [nm].
+  double debyeLength() const { return 0.5 * lengthScale_; }
   // The pressure 2 n k T [cosh phi_m - 1] at separation h [MPa].
   double pressure(double h) const;
 
