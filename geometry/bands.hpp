@@ -21,6 +21,36 @@ struct ChordPiece {
   double width() const { return xb - xa; }
 };
 
+// Polynomial weights of a piece in u = x - xa, for integrals over I of a density that
+// depends on x only: chord l(u) = l0 + ls u; area moment in x, x l = x0 + x1 u + x2 u^2;
+// area moment in y, (y_hi^2 - y_lo^2) / 2 = y0 + y1 u + y2 u^2.
+struct ChordWeights {
+  double l0 = 0, ls = 0;
+  double x0 = 0, x1 = 0, x2 = 0;
+  double y0 = 0, y1 = 0, y2 = 0;
+
+  // Given m[j] = integral of u^j p(u) du over the piece: the integrals of p dA, x p dA, y p dA.
+  double area(const std::array<double, 3>& m) const { return l0 * m[0] + ls * m[1]; }
+  double momentX(const std::array<double, 3>& m) const { return x0 * m[0] + x1 * m[1] + x2 * m[2]; }
+  double momentY(const std::array<double, 3>& m) const { return y0 * m[0] + y1 * m[1] + y2 * m[2]; }
+};
+
+inline ChordWeights chordWeights(const ChordPiece& piece) {
+  const double d = piece.width();
+  const double sl = (piece.loB - piece.loA) / d;
+  const double sh = (piece.hiB - piece.hiA) / d;
+  ChordWeights w;
+  w.l0 = piece.hiA - piece.loA;
+  w.ls = sh - sl;
+  w.x0 = piece.xa * w.l0;
+  w.x1 = w.l0 + piece.xa * w.ls;
+  w.x2 = w.ls;
+  w.y0 = 0.5 * (piece.hiA * piece.hiA - piece.loA * piece.loA);
+  w.y1 = piece.hiA * sh - piece.loA * sl;
+  w.y2 = 0.5 * (sh * sh - sl * sl);
+  return w;
+}
+
 struct ChordPieces {
   std::array<ChordPiece, SmallPolygon::kCapacity> pieces;
   int size = 0;

@@ -79,18 +79,10 @@ Wrench doubleLayerExact(const geometry::PairFrame& frame, const geometry::ChordP
     const LadderLevels<DoubleLayerLadder> atEnd = ladder.levels(hEnd);
     // Along the piece, u = x - xa in [0, d]: h = h(xa) + shift + hSlope u.
     const auto m = segmentMoments<2>(ladder, 0, hStart, slope, d, atStart, atEnd);
-    // Chord l(u) = l0 + ls u; x l = xa l0 + (l0 + xa ls) u + ls u^2;
-    // y-moment density (y_hi^2 - y_lo^2)/2 = q0 + q1 u + q2 u^2.
-    const double sl = (piece.loB - piece.loA) / d;
-    const double sh = (piece.hiB - piece.hiA) / d;
-    const double l0 = piece.hiA - piece.loA;
-    const double ls = sh - sl;
-    const double q0 = 0.5 * (piece.hiA * piece.hiA - piece.loA * piece.loA);
-    const double q1 = piece.hiA * sh - piece.loA * sl;
-    const double q2 = 0.5 * (sh * sh - sl * sl);
-    force += l0 * m[0] + ls * m[1];
-    momentX += piece.xa * l0 * m[0] + (l0 + piece.xa * ls) * m[1] + ls * m[2];
-    momentY += q0 * m[0] + q1 * m[1] + q2 * m[2];
+    const geometry::ChordWeights w = geometry::chordWeights(piece);
+    force += w.area(m);
+    momentX += w.momentX(m);
+    momentY += w.momentY(m);
     hStart = hEnd;
     atStart = atEnd;
     startReady = true;

@@ -90,24 +90,19 @@ Wrench vanDerWaalsExact(const geometry::PairFrame& frame, const geometry::ChordP
     std::array<double, 3> phi;
     for (int j = 0; j < 3; ++j) phi[j] = (near1[j] - far1[j]) / c;
 
-    const double sl = (piece.loB - piece.loA) / d;
-    const double sh = (piece.hiB - piece.hiA) / d;
-    const double l0 = piece.hiA - piece.loA;
-    const double ls = sh - sl;
-    const double q0 = 0.5 * (piece.hiA * piece.hiA - piece.loA * piece.loA);
-    const double q1 = piece.hiA * sh - piece.loA * sl;
-    const double q2 = 0.5 * (sh * sh - sl * sl);
-    force += l0 * phi[0] + ls * phi[1];
-    mx += piece.xa * l0 * phi[0] + (l0 + piece.xa * ls) * phi[1] + ls * phi[2];
-    my += q0 * phi[0] + q1 * phi[1] + q2 * phi[2];
+    const geometry::ChordWeights w = geometry::chordWeights(piece);
+    force += w.area(phi);
+    mx += w.momentX(phi);
+    my += w.momentY(phi);
     // Height along z: on the z-line, s = s1 + (D' - D) / c for distance D' in [D, D + t1],
     // with s1(u) = h(x)/2 the facing facet's height; so
     // int s f ds = s1 Phi + [T_2(D) - T_2(D + t1) - t1 T_1(D + t1)] / c^2.
     const double s1a = 0.5 * frame.gapAt(piece.xa);
     const double s1s = 0.5 * frame.hSlope;
-    mz += l0 * s1a * phi[0] + (l0 * s1s + ls * s1a) * phi[1] + ls * s1s * phi[2];
-    mz += (l0 * (near2[0] - far2[0] - t1 * far1[0]) + ls * (near2[1] - far2[1] - t1 * far1[1])) /
-          (c * c);
+    mz += w.l0 * s1a * phi[0] + (w.l0 * s1s + w.ls * s1a) * phi[1] + w.ls * s1s * phi[2];
+    mz +=
+        (w.l0 * (near2[0] - far2[0] - t1 * far1[0]) + w.ls * (near2[1] - far2[1] - t1 * far1[1])) /
+        (c * c);
   }
   Wrench w;
   w.reference = frame.origin;
