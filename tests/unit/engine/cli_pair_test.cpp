@@ -1,6 +1,7 @@
 // `claydem pair` end to end (SPEC 12): the CSV's columns and rows match the library, bad
 // input exits with status 2 and writes nothing.
 #include <gtest/gtest.h>
+#include <omp.h>
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -77,12 +78,13 @@ TEST(CliPair, WritesTheSpecColumnsAndTheLibraryValues) {
   engine::Diagnostics diagnostics(kInput);
   const auto config = engine::loadPairConfig(kInput, diagnostics);
   ASSERT_TRUE(config) << diagnostics.format();
+  omp_set_num_threads(1);  // the CLI ran with 2 threads: the bytes must not depend on it
   const auto expected = engine::runPairSweep(*config);
   const auto csv = engine::pairSweepCsv(expected);
   std::ifstream in(out / "pair.csv");
   std::stringstream ss;
   ss << in.rdbuf();
-  EXPECT_EQ(ss.str(), csv);  // identical bytes, with 2 threads in the CLI and any here
+  EXPECT_EQ(ss.str(), csv);  // identical bytes with 2 threads in the CLI and 1 here
   // theta-major, gap-minor; theta 80 deg uses the cuboid and is attractive at 0.5 nm.
   EXPECT_EQ(rows[1][0], "0");
   EXPECT_EQ(rows[1][1], "0.5");
