@@ -31,6 +31,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "physics/gauss_legendre.hpp"
+
 namespace claydem::physics {
 namespace {
 
@@ -53,38 +55,12 @@ struct GaussLegendre {
   std::array<double, kGaussOrder> node{}, weight{};  // on [-1, 1]
 };
 
-// Nodes as roots of P_n by Newton's method from the asymptotic guesses
-// cos(pi (i + 3/4) / (n + 1/2)), weights 2 / ((1 - x^2) P_n'(x)^2).
 GaussLegendre makeGaussLegendre() {
+  const GaussLegendreRule general = gaussLegendreRule(kGaussOrder);
   GaussLegendre rule;
-  constexpr int n = kGaussOrder;
-  for (int i = 0; i < (n + 1) / 2; ++i) {
-    double x = std::cos(std::numbers::pi * (i + 0.75) / (n + 0.5));
-    double derivative = 0;
-    for (int iteration = 0; iteration < 100; ++iteration) {
-      double p0 = 1.0, p1 = x;
-      for (int k = 2; k <= n; ++k) {
-        const double p2 = ((2 * k - 1) * x * p1 - (k - 1) * p0) / k;
-        p0 = p1;
-        p1 = p2;
-      }
-      derivative = n * (x * p1 - p0) / (x * x - 1.0);
-      const double dx = p1 / derivative;
-      x -= dx;
-      if (std::abs(dx) < 1e-16) break;
-    }
-    double p0 = 1.0, p1 = x;
-    for (int k = 2; k <= n; ++k) {
-      const double p2 = ((2 * k - 1) * x * p1 - (k - 1) * p0) / k;
-      p0 = p1;
-      p1 = p2;
-    }
-    derivative = n * (x * p1 - p0) / (x * x - 1.0);
-    const double w = 2.0 / ((1.0 - x * x) * derivative * derivative);
-    rule.node[i] = -x;
-    rule.weight[i] = w;
-    rule.node[n - 1 - i] = x;
-    rule.weight[n - 1 - i] = w;
+  for (int i = 0; i < kGaussOrder; ++i) {
+    rule.node[i] = general.nodes[i];
+    rule.weight[i] = general.weights[i];
   }
   return rule;
 }

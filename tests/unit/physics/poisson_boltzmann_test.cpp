@@ -23,6 +23,8 @@
 #include <string>
 #include <vector>
 
+#include "physics/gauss_legendre.hpp"
+
 namespace claydem::physics {
 namespace {
 
@@ -35,30 +37,13 @@ double asymptote(double zeta, double phi0) {
 double coshMinusOne(double phi) { return 2.0 * std::sinh(0.5 * phi) * std::sinh(0.5 * phi); }
 double relativeError(double value, double reference) { return std::abs(value / reference - 1.0); }
 
-// Gauss-Legendre rule on [-1, 1] (Newton on P_n), for the reference quadratures.
+// Gauss-Legendre rule on [-1, 1], for the reference quadratures.
 struct Rule {
   std::vector<double> x, w;
 };
 Rule gaussLegendre(int n) {
-  Rule rule{std::vector<double>(n), std::vector<double>(n)};
-  for (int i = 0; i < n; ++i) {
-    double x = std::cos(std::numbers::pi * (i + 0.75) / (n + 0.5)), dp = 0;
-    for (int it = 0; it < 100; ++it) {
-      double p0 = 1, p1 = x;
-      for (int k = 2; k <= n; ++k) {
-        const double p2 = ((2 * k - 1) * x * p1 - (k - 1) * p0) / k;
-        p0 = p1;
-        p1 = p2;
-      }
-      dp = n * (x * p1 - p0) / (x * x - 1);
-      const double dx = p1 / dp;
-      x -= dx;
-      if (std::abs(dx) < 1e-17) break;
-    }
-    rule.x[i] = x;
-    rule.w[i] = 2 / ((1 - x * x) * dp * dp);
-  }
-  return rule;
+  GaussLegendreRule general = gaussLegendreRule(n);
+  return {std::move(general.nodes), std::move(general.weights)};
 }
 
 // Integral of f over [a, b] with an n-point rule on `panels` equal panels.

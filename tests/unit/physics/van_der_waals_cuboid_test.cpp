@@ -18,6 +18,7 @@
 
 #include "geometry/convex_polygon.hpp"
 #include "geometry/prism.hpp"
+#include "physics/gauss_legendre.hpp"
 #include "physics/laws/separation_floor.hpp"
 #include "physics/units.hpp"
 
@@ -39,26 +40,13 @@ struct Rule1D {
   std::vector<double> nodes, weights;
 };
 
-// n-point Gauss-Legendre on [0, 1] by Newton iteration on P_n.
+// n-point Gauss-Legendre on [0, 1].
 Rule1D gaussLegendre(int n) {
+  const GaussLegendreRule general = gaussLegendreRule(n);
   Rule1D rule;
   for (int i = 0; i < n; ++i) {
-    double x = std::cos(kPi * (i + 0.75) / (n + 0.5));
-    double dp = 0;
-    for (int it = 0; it < 100; ++it) {
-      double p0 = 1, p1 = x;
-      for (int k = 2; k <= n; ++k) {
-        const double p2 = ((2 * k - 1) * x * p1 - (k - 1) * p0) / k;
-        p0 = p1;
-        p1 = p2;
-      }
-      dp = n * (x * p1 - p0) / (x * x - 1);
-      const double dx = p1 / dp;
-      x -= dx;
-      if (std::abs(dx) < 1e-16) break;
-    }
-    rule.nodes.push_back(0.5 * (1 - x));
-    rule.weights.push_back(1.0 / ((1 - x * x) * dp * dp));  // 2 / (...) times 1/2
+    rule.nodes.push_back(0.5 * (1 + general.nodes[i]));
+    rule.weights.push_back(0.5 * general.weights[i]);
   }
   return rule;
 }
