@@ -28,38 +28,20 @@ constexpr double kRightAngle = 90.0 * units::kDegree;
 constexpr double kAngleSlack = 1e-12;  // [rad]: "90 deg" may round a little above pi/2
 constexpr std::string_view kNever = "never";
 
-template <class Enum>
-struct Keyword {
-  std::string_view name;
-  Enum value;
-};
-
-constexpr Keyword<physics::DebyeConvention> kDebyeConventions[] = {
-    {"si", physics::DebyeConvention::Si},
-    {"paper_eq3", physics::DebyeConvention::PaperEq3},
-};
-constexpr Keyword<physics::Integration> kIntegrations[] = {
-    {"exact", physics::Integration::Exact},
-    {"bands", physics::Integration::Bands},
-};
-constexpr Keyword<physics::ContactRadius> kContactRadii[] = {
-    {"equal_volume_sphere", physics::ContactRadius::EqualVolumeSphere},
-    {"half_thickness", physics::ContactRadius::HalfThickness},
-    {"equal_area_disc", physics::ContactRadius::EqualAreaDisc},
-};
+// The YAML keywords of the enumerations are their physics::toString names; these lists say
+// which values exist.
+constexpr physics::DebyeConvention kDebyeConventions[] = {physics::DebyeConvention::Si,
+                                                          physics::DebyeConvention::PaperEq3};
+constexpr physics::Integration kIntegrations[] = {physics::Integration::Exact,
+                                                  physics::Integration::Bands};
+constexpr physics::ContactRadius kContactRadii[] = {physics::ContactRadius::EqualVolumeSphere,
+                                                    physics::ContactRadius::HalfThickness,
+                                                    physics::ContactRadius::EqualAreaDisc};
 
 template <class Enum, size_t N>
-std::string_view keywordOf(const Keyword<Enum> (&table)[N], Enum value) {
-  for (const auto& row : table) {
-    if (row.value == value) return row.name;
-  }
-  return table[0].name;
-}
-
-template <class Enum, size_t N>
-Enum valueOf(const Keyword<Enum> (&table)[N], std::string_view name, Enum fallback) {
-  for (const auto& row : table) {
-    if (row.name == name) return row.value;
+Enum valueOf(const Enum (&values)[N], std::string_view name, Enum fallback) {
+  for (const Enum value : values) {
+    if (physics::toString(value) == name) return value;
   }
   return fallback;
 }
@@ -230,7 +212,7 @@ physics::MediumParams readMedium(const YAML::Node& node, const std::string& path
 
   if (const std::optional<std::string> convention =
           diagnostics.choice(node, "debye_convention", path, {"si", "paper_eq3"},
-                             std::string(keywordOf(kDebyeConventions, params.debyeConvention)))) {
+                             std::string(physics::toString(params.debyeConvention)))) {
     params.debyeConvention = valueOf(kDebyeConventions, *convention, params.debyeConvention);
   }
 
@@ -264,7 +246,7 @@ physics::InteractionParams readInteraction(const YAML::Node& node, const std::st
 
   if (const std::optional<std::string> integration =
           diagnostics.choice(node, "integration", path, {"exact", "bands"},
-                             std::string(keywordOf(kIntegrations, params.integration)))) {
+                             std::string(physics::toString(params.integration)))) {
     params.integration = valueOf(kIntegrations, *integration, params.integration);
   }
   if (const std::optional<long long> bands =
@@ -336,7 +318,7 @@ physics::InteractionParams readInteraction(const YAML::Node& node, const std::st
     if (const std::optional<std::string> radius =
             diagnostics.choice(contact, "radius", contactPath,
                                {"equal_volume_sphere", "half_thickness", "equal_area_disc"},
-                               std::string(keywordOf(kContactRadii, params.contactRadius)))) {
+                               std::string(physics::toString(params.contactRadius)))) {
       params.contactRadius = valueOf(kContactRadii, *radius, params.contactRadius);
     }
   }
@@ -353,13 +335,13 @@ YAML::Node describeMedium(const physics::MediumParams& params) {
       quantityText(params.surfacePotential, Dimension::Potential, {{1e-3, "mV"}, {1.0, "V"}});
   node["hamaker"] =
       quantityText(params.hamaker, Dimension::Energy, {{units::kJoule, "J"}, {1.0, "zJ"}});
-  node["debye_convention"] = std::string(keywordOf(kDebyeConventions, params.debyeConvention));
+  node["debye_convention"] = std::string(physics::toString(params.debyeConvention));
   return node;
 }
 
 YAML::Node describeInteraction(const physics::InteractionParams& params) {
   YAML::Node node(YAML::NodeType::Map);
-  node["integration"] = std::string(keywordOf(kIntegrations, params.integration));
+  node["integration"] = std::string(physics::toString(params.integration));
   node["bands"] = std::to_string(params.bands);
   node["cutoff"] = quantityText(params.cutoff, Dimension::Length, {{1.0, "nm"}});
   node["mechanical_gap"] = quantityText(params.mechanicalGap, Dimension::Length, {{1.0, "nm"}});
@@ -386,7 +368,7 @@ YAML::Node describeInteraction(const physics::InteractionParams& params) {
   contact["stiffness_ratio"] = shortest(params.stiffnessRatio);
   contact["friction"] = shortest(params.friction);
   contact["rolling_friction"] = shortest(params.rollingFriction);
-  contact["radius"] = std::string(keywordOf(kContactRadii, params.contactRadius));
+  contact["radius"] = std::string(physics::toString(params.contactRadius));
   node["contact"] = contact;
   return node;
 }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "geometry/templates.hpp"
+#include "support/closest_points_checks.hpp"
 #include "support/prism_reference.hpp"
 
 namespace claydem::geometry {
@@ -28,19 +29,9 @@ constexpr double kPi = std::numbers::pi;
 // Accepted distance error for separated prisms: far below the 1e-3 nm requirement; the
 // double-precision GJK is exact up to rounding of ~1e3 nm coordinates.
 constexpr double kDistanceTolerance = 1e-9;
-// Closest points must lie on the solids (boundary) to within this [nm].
-constexpr double kOnSolidTolerance = 1e-8;
 
-// Properties every result must have: unit normal, points on both solids, and
-// pointOn1 - pointOn2 = distance * normal.
-void expectConsistent(const ClosestPoints& r, const Prism& p1, const Pose& pose1, const Prism& p2,
-                      const Pose& pose2, const std::string& what) {
-  ASSERT_TRUE(r.valid) << what;
-  EXPECT_NEAR(r.normal.norm(), 1.0, 1e-12) << what;
-  EXPECT_NEAR(signedDistanceToPrism(p1, pose1, r.pointOn1), 0.0, kOnSolidTolerance) << what;
-  EXPECT_NEAR(signedDistanceToPrism(p2, pose2, r.pointOn2), 0.0, kOnSolidTolerance) << what;
-  EXPECT_LT((r.pointOn1 - r.pointOn2 - r.distance * r.normal).norm(), kOnSolidTolerance) << what;
-}
+using testing::expectConsistent;
+using testing::kOnSolidTolerance;
 
 TEST(BulletHull, AnalyticDistancesAreExact) {
   const std::vector<AnalyticCase> cases = analyticCases();

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "geometry/templates.hpp"
+#include "support/closest_points_checks.hpp"
 #include "support/prism_reference.hpp"
 
 namespace claydem::geometry {
@@ -30,16 +31,9 @@ using testing::signedDistanceToPrism;
 // Required: 1e-6 nm. The GJK stops once its certified bounds are within 1e-9 nm, and is
 // typically exact to ~1e-12 nm (rounding of ~1e3 nm coordinates).
 constexpr double kDistanceTolerance = 1e-8;
-constexpr double kOnSolidTolerance = 1e-8;
 
-void expectConsistent(const ClosestPoints& r, const Prism& p1, const Pose& pose1, const Prism& p2,
-                      const Pose& pose2, const std::string& what) {
-  ASSERT_TRUE(r.valid) << what;
-  EXPECT_NEAR(r.normal.norm(), 1.0, 1e-12) << what;
-  EXPECT_NEAR(signedDistanceToPrism(p1, pose1, r.pointOn1), 0.0, kOnSolidTolerance) << what;
-  EXPECT_NEAR(signedDistanceToPrism(p2, pose2, r.pointOn2), 0.0, kOnSolidTolerance) << what;
-  EXPECT_LT((r.pointOn1 - r.pointOn2 - r.distance * r.normal).norm(), kOnSolidTolerance) << what;
-}
+using testing::expectConsistent;
+using testing::kOnSolidTolerance;
 
 std::vector<Prism> templateSet() {
   // The paper's nine templates at two sizes: ~950 nm wide x 40 nm and ~530 nm x 60 nm.
