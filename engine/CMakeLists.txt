@@ -1,9 +1,18 @@
-# claydem_engine: configuration loading and validation, protocols, output writers.
+# claydem_engine: configuration loading and validation, the assembly, the pair pipeline,
+# the integrator, the protocols, observables and output writers.
 add_library(claydem_engine
   config/yaml_diagnostics.cpp
   config/config_sections.cpp
   config/pair_config.cpp
+  config/scenario_config.cpp
+  observe/observables.cpp
   output/atomic_file.cpp
+  output/state_files.cpp
+  protocol/generation.cpp
+  core/platelet_library.cpp
+  core/simulation.cpp
+  protocol/run_protocol.cpp
+  protocol/run_recorder.cpp
   pair_sweep.cpp
 )
 target_include_directories(claydem_engine PUBLIC ${PROJECT_SOURCE_DIR})

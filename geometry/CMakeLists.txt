@@ -9,6 +9,7 @@ add_library(claydem_geometry
   bands.cpp
   bullet_hull.cpp
   prism_distance.cpp
+  aabb_tree.cpp
 )
 target_include_directories(claydem_geometry PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(claydem_geometry PUBLIC Eigen3::Eigen claydem_flags PRIVATE PkgConfig::BULLET)

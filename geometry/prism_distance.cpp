@@ -43,6 +43,7 @@
 #include <cmath>
 #include <limits>
 #include <utility>
+#include <vector>
 
 namespace claydem::geometry {
 namespace {
@@ -400,11 +401,74 @@ PrismGjkResult prismGjk(const Prism& prism1, const Pose& pose1, const Prism& pri
   return result;
 }
 
+ClosestPoints prismSeparatingAxis(const Prism& prism1, const Pose& pose1, const Prism& prism2,
+                                  const Pose& pose2) {
+  // World vertices and the candidate axes: both prisms' face normals and the cross products
+  // of their edge directions (SAT is exact for the penetration depth of convex polytopes).
+  const Mat3 r1 = pose1.orientation.toRotationMatrix();
+  const Mat3 r2 = pose2.orientation.toRotationMatrix();
+  std::vector<Vec3> w1, w2, axes, edges1, edges2;
+  for (const Vec3& v : prism1.vertices()) w1.push_back(pose1.position + r1 * v);
+  for (const Vec3& v : prism2.vertices()) w2.push_back(pose2.position + r2 * v);
+  auto addPrism = [&](const Prism& prism, const Mat3& r, std::vector<Vec3>& edges) {
+    const Vec3 n = r.col(2);
+    axes.push_back(n);
+    edges.push_back(n);
+    const int count = prism.edgeCount();
+    const std::vector<Vec3>& v = prism.vertices();
+    for (int k = 0; k < count; ++k) {
+      const Vec3 e =
+          r * (v[static_cast<std::size_t>((k + 1) % count)] - v[static_cast<std::size_t>(k)]);
+      edges.push_back(e.normalized());
+      axes.push_back(e.cross(n).normalized());
+    }
+  };
+  addPrism(prism1, r1, edges1);
+  addPrism(prism2, r2, edges2);
+  for (const Vec3& a : edges1) {
+    for (const Vec3& b : edges2) {
+      const Vec3 c = a.cross(b);
+      if (c.norm() > 1e-9) axes.push_back(c.normalized());
+    }
+  }
+  ClosestPoints out;
+  double best = -std::numeric_limits<double>::infinity();  // the largest signed separation
+  for (Vec3 axis : axes) {
+    if (axis.dot(pose1.position - pose2.position) < 0) axis = -axis;  // from 2 towards 1
+    double min1 = std::numeric_limits<double>::infinity(), max2 = -min1;
+    Vec3 p1 = Vec3::Zero(), p2 = Vec3::Zero();
+    for (const Vec3& x : w1) {
+      if (axis.dot(x) < min1) {
+        min1 = axis.dot(x);
+        p1 = x;
+      }
+    }
+    for (const Vec3& x : w2) {
+      if (axis.dot(x) > max2) {
+        max2 = axis.dot(x);
+        p2 = x;
+      }
+    }
+    const double separation = min1 - max2;
+    if (separation > best) {
+      best = separation;
+      out.normal = axis;
+      out.pointOn1 = p1;
+      out.pointOn2 = p2;
+    }
+  }
+  out.distance = best;
+  out.valid = std::isfinite(best);
+  return out;
+}
+
 ClosestPoints prismClosestPoints(const ConvexHull& hull1, const Pose& pose1,
                                  const ConvexHull& hull2, const Pose& pose2, PrismGjkCache* cache) {
   const PrismGjkResult r = prismGjk(hull1.prism(), pose1, hull2.prism(), pose2, cache);
   if (r.status == PrismGjkStatus::kSeparated) return r.points;
-  return closestPoints(hull1, pose1, hull2, pose2);  // Bullet GJK + EPA
+  ClosestPoints c = closestPoints(hull1, pose1, hull2, pose2);  // Bullet GJK + EPA
+  if (!c.valid) c = prismSeparatingAxis(hull1.prism(), pose1, hull2.prism(), pose2);
+  return c;
 }
 
 ClosestPoints prismClosestPoints(const Prism& prism1, const Pose& pose1, const Prism& prism2,
@@ -413,7 +477,9 @@ ClosestPoints prismClosestPoints(const Prism& prism1, const Pose& pose1, const P
   if (r.status == PrismGjkStatus::kSeparated) return r.points;
   const ConvexHull hull1(prism1);
   const ConvexHull hull2(prism2);
-  return closestPoints(hull1, pose1, hull2, pose2);
+  ClosestPoints c = closestPoints(hull1, pose1, hull2, pose2);
+  if (!c.valid) c = prismSeparatingAxis(prism1, pose1, prism2, pose2);
+  return c;
 }
 
 }  // namespace claydem::geometry

@@ -70,6 +70,13 @@ ClosestPoints prismClosestPoints(const ConvexHull& hull1, const Pose& pose1,
                                  const ConvexHull& hull2, const Pose& pose2,
                                  PrismGjkCache* cache = nullptr);
 
+// Last resort when Bullet's EPA fails (touching or overlapping prisms, e.g. coincident
+// faces): the separating-axis test over the face normals and edge-edge cross products,
+// which gives the exact penetration depth of convex polytopes and its axis (a lower bound on
+// the distance when separated). Points are the support vertices along that axis.
+ClosestPoints prismSeparatingAxis(const Prism& prism1, const Pose& pose1, const Prism& prism2,
+                                  const Pose& pose2);
+
 // The same without prebuilt hulls: the (rare) fallback builds temporary Bullet hulls.
 ClosestPoints prismClosestPoints(const Prism& prism1, const Pose& pose1, const Prism& prism2,
                                  const Pose& pose2, PrismGjkCache* cache = nullptr);

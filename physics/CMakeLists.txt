@@ -7,6 +7,7 @@ add_library(claydem_physics
   laws/van_der_waals_midplane.cpp
   laws/van_der_waals_cuboid.cpp
   laws/rolling_contact.cpp
+  laws/wall_contact.cpp
   pair_interaction.cpp
 )
 target_include_directories(claydem_physics PUBLIC ${PROJECT_SOURCE_DIR})

@@ -72,15 +72,27 @@ ContactParams pairContactParams(const InteractionParams& params, const geometry:
                                   params.friction, params.rollingFriction);
 }
 
-PairForces evaluatePairStatic(const PlacedPrism& platelet1, const PlacedPrism& platelet2,
-                              const geometry::ClosestPoints& closest, const Medium& medium,
-                              const InteractionParams& params) {
+namespace {
+
+// The colloidal parts and the contact geometry, shared by the static and the step
+// evaluations.
+struct PairCore {
+  PairForces forces;
+  double overlap = 0;  // u_n = d_m - d_n [nm]
+  Vec3 contactNormal = Vec3::UnitZ();
+  Vec3 contactPoint = Vec3::Zero();
+};
+
+PairCore evaluateCore(const PlacedPrism& platelet1, const PlacedPrism& platelet2,
+                      const geometry::ClosestPoints& closest, const Medium& medium,
+                      const InteractionParams& params) {
   const geometry::Prism& prism1 = *platelet1.prism;
   const geometry::Prism& prism2 = *platelet2.prism;
   const Vec3& c1 = platelet1.pose.position;
   const Vec3& c2 = platelet2.pose.position;
 
-  PairForces out;
+  PairCore core;
+  PairForces& out = core.forces;
   const geometry::PairFrame frame =
       geometry::computePairFrame(prism1, platelet1.pose, prism2, platelet2.pose);
   out.theta = frame.theta;
@@ -90,15 +102,29 @@ PairForces evaluatePairStatic(const PlacedPrism& platelet1, const PlacedPrism& p
   out.mechanical = zeroWrench(frame.origin);
 
   // SPEC 7: below d_m the colloidal forces keep their values at d_n = d_m.
-  const double shift = std::max(0.0, params.mechanicalGap - closest.distance);
+  double shift = std::max(0.0, params.mechanicalGap - closest.distance);
+  // For separated solids every facet-plane separation over I (along z) and every distance of
+  // platelet 1's vertices from platelet 2's plane is at least d_n, so the SPEC 7 shift keeps
+  // them >= d_m. When the solids overlap, or platelet 1 dips below platelet 2's (infinite)
+  // plane beside its edge, some separations are smaller than d_n; the shift is then raised so
+  // that the smallest separation used is d_m, which keeps the colloidal forces at their
+  // contact values instead of diverging like h^-3 (docs/physics.md, "Overlap").
+  const double smallAngleMin = [&] {
+    double m = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < frame.overlap.size; ++k) m = std::min(m, frame.gapAt(frame.overlap[k].x()));
+    return m;
+  }();
 
   if (closest.distance <= params.cutoff) {
     const geometry::ChordPieces pieces = geometry::chordPieces(frame.overlap);
     const bool exact = params.integration == Integration::Exact;
+    const double facetShift = !frame.overlap.empty() && std::isfinite(smallAngleMin)
+                                  ? std::max(shift, params.mechanicalGap - smallAngleMin)
+                                  : shift;
     if (!skipDoubleLayer(params, frame.theta) && pieces.size > 0) {
       const DoubleLayerLadder ladder(medium);
-      out.doubleLayer = exact ? doubleLayerExact(frame, pieces, ladder, shift)
-                              : doubleLayerBands(frame, pieces, params.bands, ladder, shift);
+      out.doubleLayer = exact ? doubleLayerExact(frame, pieces, ladder, facetShift)
+                              : doubleLayerBands(frame, pieces, params.bands, ladder, facetShift);
     }
     if (!skipVanDerWaals(params, frame.theta)) {
       const VanDerWaalsSlabLadder ladder(medium.params().hamaker, prism2.thickness());
@@ -109,40 +135,99 @@ PairForces evaluatePairStatic(const PlacedPrism& platelet1, const PlacedPrism& p
         plane.normal = frame.n2.dot(c1 - c2) >= 0 ? frame.n2 : Vec3(-frame.n2);
         plane.offset = plane.normal.dot(c2) + 0.5 * prism2.thickness();
         plane.thickness = prism2.thickness();
-        out.vanDerWaals = vanDerWaalsCuboid(prism1, platelet1.pose, plane, ladder, shift);
+        double lowest = std::numeric_limits<double>::infinity();
+        for (const Vec3& v : prism1.vertices()) {
+          lowest = std::min(lowest, plane.normal.dot(platelet1.pose.toWorld(v)) - plane.offset);
+        }
+        const double cuboidShift = std::max(shift, params.mechanicalGap - lowest);
+        out.vanDerWaals = vanDerWaalsCuboid(prism1, platelet1.pose, plane, ladder, cuboidShift);
         out.vdwCuboid = true;
       } else if (pieces.size > 0) {
-        out.vanDerWaals = exact ? vanDerWaalsExact(frame, pieces, ladder, prism1.thickness(), shift)
-                                : vanDerWaalsBands(frame, pieces, params.bands, ladder,
-                                                   prism1.thickness(), shift);
+        out.vanDerWaals =
+            exact ? vanDerWaalsExact(frame, pieces, ladder, prism1.thickness(), facetShift)
+                  : vanDerWaalsBands(frame, pieces, params.bands, ladder, prism1.thickness(),
+                                     facetShift);
       }
     }
   }
 
-  // Normal contact from the cut-off gap: u_n = d_m - d_n (SPEC 8), a static snapshot.
-  const double overlap = params.mechanicalGap - closest.distance;
-  if (overlap > 0) {
-    Vec3 normal = closest.normal;
-    Vec3 point = 0.5 * (closest.pointOn1 + closest.pointOn2);
+  // Contact geometry from the cut-off gap: u_n = d_m - d_n (SPEC 8).
+  core.overlap = params.mechanicalGap - closest.distance;
+  if (core.overlap > 0) {
+    core.contactNormal = closest.normal;
+    core.contactPoint = 0.5 * (closest.pointOn1 + closest.pointOn2);
     if (below(frame.theta, params.parallelTolerance) && !frame.overlap.empty()) {
       // Near-parallel facets: GJK's closest points are arbitrary on parallel faces; use the
       // mid-plane normal and the centroid of I (SPEC 8).
-      normal = frame.z;
+      core.contactNormal = frame.z;
       const Vec2 centre = geometry::centroid(frame.overlap);
-      point = frame.toWorld(centre.x(), centre.y());
+      core.contactPoint = frame.toWorld(centre.x(), centre.y());
     }
-    const ContactParams contact = pairContactParams(params, prism1, prism2);
-    out.mechanical.reference = point;
-    out.mechanical.force = normalContactForce(contact, overlap, normal);
-    out.mechanical.moment = Vec3::Zero();
   }
+  return core;
+}
 
+void sumTotals(PairForces& out, const Vec3& c1, const Vec3& c2) {
   for (const Wrench* part : {&out.doubleLayer, &out.vanDerWaals, &out.mechanical}) {
     out.force1 += part->force;
     out.torque1 += part->momentAbout(c1);
     out.torque2 -= part->momentAbout(c2);
   }
   out.force2 = -out.force1;
+}
+
+}  // namespace
+
+PairForces evaluatePairStatic(const PlacedPrism& platelet1, const PlacedPrism& platelet2,
+                              const geometry::ClosestPoints& closest, const Medium& medium,
+                              const InteractionParams& params) {
+  PairCore core = evaluateCore(platelet1, platelet2, closest, medium, params);
+  PairForces& out = core.forces;
+  if (core.overlap > 0) {
+    const ContactParams contact = pairContactParams(params, *platelet1.prism, *platelet2.prism);
+    out.mechanical.reference = core.contactPoint;
+    out.mechanical.force = normalContactForce(contact, core.overlap, core.contactNormal);
+    out.mechanical.moment = Vec3::Zero();
+  }
+  sumTotals(out, platelet1.pose.position, platelet2.pose.position);
+  return out;
+}
+
+PairStepForces evaluatePairStep(const PlacedPrism& platelet1, const PlacedPrism& platelet2,
+                                const geometry::ClosestPoints& closest, const Medium& medium,
+                                const InteractionParams& params, const ContactParams& contact,
+                                const PairMotion& motion, ContactHistory& history) {
+  const Vec3& c1 = platelet1.pose.position;
+  const Vec3& c2 = platelet2.pose.position;
+  PairCore core = evaluateCore(platelet1, platelet2, closest, medium, params);
+  PairStepForces out;
+  static_cast<PairForces&>(out) = core.forces;
+
+  ContactKinematics kinematics;
+  kinematics.overlap = core.overlap;
+  kinematics.normal = core.contactNormal;
+  if (core.overlap > 0) {
+    // Relative displacement of the contact point this step (body 1 relative to body 2).
+    const Vec3& p = core.contactPoint;
+    kinematics.shearIncrement = (motion.displacement1 + motion.rotation1.cross(p - c1)) -
+                                (motion.displacement2 + motion.rotation2.cross(p - c2));
+    kinematics.rotationIncrement = motion.rotation1 - motion.rotation2;
+  }
+  const ContactForce mechanical = evaluateContact(contact, kinematics, history);
+  if (core.overlap > 0) {
+    out.mechanical.reference = core.contactPoint;
+    out.mechanical.force = mechanical.force;
+    out.mechanical.moment = mechanical.couple;
+    out.contact = true;
+  }
+  sumTotals(out, c1, c2);
+
+  const double h = std::max(closest.distance, params.mechanicalGap);
+  const double fDl = out.doubleLayer.force.norm();
+  const double fVdw = out.vanDerWaals.force.norm();
+  out.stiffness = fDl * std::max(medium.debyeKappa(), 2.0 / h) + 3.0 * fVdw / h +
+                  (out.contact ? contact.normalStiffness : 0.0);
+  out.interacting = out.contact || fDl > 0 || fVdw > 0;
   return out;
 }
 

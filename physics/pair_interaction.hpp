@@ -63,9 +63,36 @@ struct PairForces {
 ContactParams pairContactParams(const InteractionParams& params, const geometry::Prism& prism1,
                                 const geometry::Prism& prism2);
 
+// The relative motion of the two bodies over the last step, for the incremental shear and
+// rolling springs (SPEC 8): centroid displacements [nm] and rotation vectors [rad].
+struct PairMotion {
+  Vec3 displacement1 = Vec3::Zero(), rotation1 = Vec3::Zero();
+  Vec3 displacement2 = Vec3::Zero(), rotation2 = Vec3::Zero();
+};
+
+// One step of a pair in a simulation: everything of PairForces, with the full contact law
+// (shear and rolling springs with their caps, history updated), plus what the integrator
+// needs for its stable step.
+struct PairStepForces : PairForces {
+  // Estimated normal stiffness |dF/dd| [pN/nm]: K_n in contact plus the DLVO stiffness,
+  // |F_dl| max(kappa, 2/h) + 3 |F_vdw| / h at h = max(d_n, d_m) (the double-layer force
+  // decays no faster than exp(-kappa h) or 1/h^2, the slab vdW force as 1/h^3).
+  double stiffness = 0;
+  bool contact = false;      // u_n > 0
+  bool interacting = false;  // a non-zero DL, vdW or contact force (SPEC 11)
+};
+
 // A static snapshot (SPEC 12): DLVO parts plus the normal contact force K_n (d_m - d_n) n_c.
 PairForces evaluatePairStatic(const PlacedPrism& platelet1, const PlacedPrism& platelet2,
                               const geometry::ClosestPoints& closest, const Medium& medium,
                               const InteractionParams& params);
+
+// One step: the DLVO parts as in evaluatePairStatic and the full rolling-resistance law with
+// the pair's history (created on first touch, cleared on separation). `contact` comes from
+// pairContactParams (computed once per template pair by the caller).
+PairStepForces evaluatePairStep(const PlacedPrism& platelet1, const PlacedPrism& platelet2,
+                                const geometry::ClosestPoints& closest, const Medium& medium,
+                                const InteractionParams& params, const ContactParams& contact,
+                                const PairMotion& motion, ContactHistory& history);
 
 }  // namespace claydem::physics

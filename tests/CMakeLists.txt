@@ -22,3 +22,5 @@ set_tests_properties(PairReference.IndependentPythonImplementation PROPERTIES TI
 # the round-off in theta.
 add_test(NAME PairReference.SwitchAnglesExactly COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reference/test_pair_reference.py $<TARGET_FILE:claydem> --boundary)
 set_tests_properties(PairReference.SwitchAnglesExactly PROPERTIES TIMEOUT 300)
+add_test(NAME PlotRun.SyntheticCurve COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reference/test_plot_run.py ${PROJECT_SOURCE_DIR}/tools/plot/plot_run.py)
+set_tests_properties(PlotRun.SyntheticCurve PROPERTIES TIMEOUT 300)

@@ -12,5 +12,6 @@ inline constexpr int kExitFailure = 1;
 inline constexpr int kExitBadInput = 2;
 
 int pairCommand(const std::vector<std::string>& args);
+int runCommand(const std::vector<std::string>& args);
 
 }  // namespace claydem::cli

@@ -16,6 +16,10 @@ constexpr const char* kUsage =
     "        (forces and torques, SI), DIR/pair_details.csv (net distance, vdW scheme)\n"
     "        and DIR/resolved.yaml (every parameter with its unit)\n"
     "\n"
+    "  run SCENARIO.yaml --out DIR [--threads N] [--force] [--quiet]\n"
+    "        generate a cloud of platelets, let it settle under gravity, compress it\n"
+    "        one-dimensionally; writes the observables, states and plots data to DIR\n"
+    "\n"
     "options:\n"
     "  -h, --help     show this help\n"
     "  --version      print the version\n"
@@ -41,6 +45,7 @@ int main(int argc, char** argv) {
   }
   args.erase(args.begin());
   if (command == "pair") return claydem::cli::pairCommand(args);
+  if (command == "run") return claydem::cli::runCommand(args);
   std::fprintf(stderr, "claydem: unknown command '%s'\n\n%s", command.c_str(), kUsage);
   return claydem::cli::kExitBadInput;
 }

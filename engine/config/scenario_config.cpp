@@ -1,0 +1,665 @@
+// Input of `claydem run` (SPEC 1, 9-12): reading with validation, the resolved description
+// written to a run folder, and the default compression levels. Every problem in the file is
+// collected before giving up; a rejected value leaves the default in place so that later
+// checks still run.
+//
+// The description is exact, as for the `medium:` and `interaction:` sections
+// (config_sections.cpp): each quantity is written in a readable unit with the fewest digits
+// that read back to the same double, so loading resolved.yaml gives bitwise the same
+// configuration.
+#include "engine/config/scenario_config.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <initializer_list>
+#include <limits>
+#include <string_view>
+#include <utility>
+
+#include "engine/config/config_sections.hpp"
+
+namespace claydem::engine {
+namespace {
+
+using physics::Dimension;
+
+constexpr std::string_view kAuto = "auto";
+constexpr std::string_view kNone = "none";
+constexpr long long kMaxCount = 1000000;  // platelets.count: a typo cannot allocate gigabytes
+constexpr long long kMaxLevels = 10000;   // compression levels from a {from, to, per_decade}
+constexpr long long kMaxPerDecade = 1000;
+constexpr double kSquareMicrometre = units::kMicrometre * units::kMicrometre;  // [nm^2]
+
+constexpr IntegratorMode kModes[] = {IntegratorMode::QuasiStatic, IntegratorMode::Dynamic};
+constexpr CompressionControl kControls[] = {CompressionControl::Stress, CompressionControl::Strain};
+
+template <class Enum, size_t N>
+Enum valueOf(const Enum (&values)[N], std::string_view name, Enum fallback) {
+  for (const Enum value : values) {
+    if (toString(value) == name) return value;
+  }
+  return fallback;
+}
+
+// ---------------------------------------------------------------------------------------
+// Exact text of a value.
+
+// Shortest decimal text of `value` that reads back to the same double.
+std::string shortest(double value) {
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
+}
+
+struct UnitChoice {
+  double value;           // internal units per 1 of this unit
+  std::string_view name;  // "nm"; empty for a bare number
+};
+
+using ReadsBack = std::function<bool(const std::string&)>;
+
+struct ExactText {
+  std::string text;
+  int digits = 17;        // significant digits of the number
+  bool readable = false;  // the number lies in [1, 1000)
+};
+
+// The text of `internal` in `unit` with the fewest significant digits that reads back to
+// the same value; nullopt if no text in this unit is exact.
+std::optional<ExactText> exactIn(double internal, UnitChoice unit, const ReadsBack& readsBack) {
+  const double inUnit = internal / unit.value;
+  const std::string suffix = unit.name.empty() ? std::string() : " " + std::string(unit.name);
+  const bool readable = std::abs(inUnit) >= 1 && std::abs(inUnit) < 1000;
+  char buffer[64];
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(buffer, sizeof buffer, "%.*g", digits, inUnit);
+    // Re-printed in the shortest form: "200" rather than "%.1g"'s "2e+02".
+    const std::string text = shortest(std::strtod(buffer, nullptr)) + suffix;
+    if (readsBack(text)) return ExactText{text, digits, readable};
+  }
+  // The nearest doubles may read back where inUnit itself does not (unit value rounding).
+  double down = inUnit, up = inUnit;
+  for (int step = 0; step < 4; ++step) {
+    down = std::nextafter(down, -INFINITY);
+    up = std::nextafter(up, INFINITY);
+    for (const double candidate : {down, up}) {
+      const std::string text = shortest(candidate) + suffix;
+      if (readsBack(text)) return ExactText{text, 17, readable};
+    }
+  }
+  return std::nullopt;
+}
+
+// "<number> <unit>" that reads back exactly, in the unit needing the fewest digits; on a
+// tie, the unit whose number lies in [1, 1000) ("2.4 um" rather than "2400 nm", "40 nm"
+// rather than "0.04 um"), then the first listed.
+std::string exactText(double internal, std::initializer_list<UnitChoice> choices,
+                      const ReadsBack& readsBack) {
+  std::optional<ExactText> best;
+  for (const UnitChoice& unit : choices) {
+    std::optional<ExactText> text = exactIn(internal, unit, readsBack);
+    if (!text) continue;
+    if (!best || text->digits < best->digits ||
+        (text->digits == best->digits && text->readable && !best->readable)) {
+      best = std::move(text);
+    }
+  }
+  if (best) return best->text;
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.17g", internal / choices.begin()->value);
+  const UnitChoice& first = *choices.begin();
+  return first.name.empty() ? std::string(buffer)
+                            : std::string(buffer) + " " + std::string(first.name);
+}
+
+// As the loader reads it: parseQuantity(text) == internal.
+std::string quantityText(double internal, Dimension dimension,
+                         std::initializer_list<UnitChoice> choices) {
+  return exactText(internal, choices, [&](const std::string& text) {
+    const Result<double> parsed = physics::parseQuantity(text, dimension);
+    return parsed.ok() && parsed.value() == internal;
+  });
+}
+
+std::string lengthText(double nm) {
+  return quantityText(nm, Dimension::Length,
+                      {{units::kNanometre, "nm"}, {units::kMicrometre, "um"}, {1e-3, "pm"}});
+}
+
+std::string pressureText(double mpa) {
+  return quantityText(mpa, Dimension::Pressure, {{1.0, "MPa"}, {1e-3, "kPa"}, {1e-6, "Pa"}});
+}
+
+// A compression level in kPa (the unit of compression.csv's p_kPa), in MPa if no kPa text
+// reads back exactly.
+std::string levelText(double mpa) {
+  const ReadsBack readsBack = [&](const std::string& text) {
+    const Result<double> parsed = physics::parseQuantity(text, Dimension::Pressure);
+    return parsed.ok() && parsed.value() == mpa;
+  };
+  if (std::optional<ExactText> kpa = exactIn(mpa, {1e-3, "kPa"}, readsBack)) return kpa->text;
+  return exactText(mpa, {{1.0, "MPa"}}, readsBack);
+}
+
+// ---------------------------------------------------------------------------------------
+// Reading.
+
+bool isMapOrAbsent(const YAML::Node& node) {
+  return !node.IsDefined() || node.IsNull() || node.IsMap();
+}
+
+bool isWord(const YAML::Node& node, std::string_view word) {
+  return node.IsDefined() && node.IsScalar() && node.Scalar() == word;
+}
+
+bool positive(double x) { return x > 0; }
+bool nonNegative(double x) { return x >= 0; }
+bool belowOne(double x) { return x >= 0 && x < 1; }  // [0, 1)
+bool upToOne(double x) { return x > 0 && x <= 1; }   // (0, 1]
+bool openUnit(double x) { return x > 0 && x < 1; }   // (0, 1)
+
+// Readers with a range check on top of Diagnostics'. Each leaves `io` unchanged (the
+// default) when the key is absent or the value is rejected.
+class SectionReader {
+ public:
+  SectionReader(const YAML::Node& map, std::string path, Diagnostics& diagnostics)
+      : map_(map), path_(std::move(path)), diagnostics_(diagnostics) {}
+
+  const std::string& path() const { return path_; }
+  YAML::Node find(std::string_view key) const { return findKey(map_, key); }
+
+  // A quantity (bare: SI, or `bareUnitFactor` internal units as in physics::parseQuantity)
+  // or a bare number for Dimension::Dimensionless, checked by `inRange`.
+  void quantity(std::string_view key, Dimension dimension, double& io, bool (*inRange)(double),
+                std::string_view requirement, double bareUnitFactor = 0.0) {
+    const std::optional<double> value =
+        diagnostics_.quantity(map_, key, path_, dimension, io, bareUnitFactor);
+    if (!value) return;
+    if (!inRange(*value)) {
+      diagnostics_.rejectValue(map_, key, path_, requirement, physics::describeExpected(dimension));
+      return;
+    }
+    io = *value;
+  }
+
+  // A time > 0 kept in SI seconds (wall-clock durations, not simulated time).
+  void seconds(std::string_view key, double& io) {
+    if (!find(key).IsDefined()) return;
+    const std::optional<double> value =
+        diagnostics_.quantity(map_, key, path_, Dimension::Time, std::nullopt);
+    if (!value) return;
+    if (!(*value > 0)) {
+      diagnostics_.rejectValue(map_, key, path_, "must be > 0",
+                               physics::describeExpected(Dimension::Time));
+      return;
+    }
+    io = *value / units::kSecond;
+  }
+
+  // `auto` (stored as 0) or a quantity > 0.
+  void autoOrPositive(std::string_view key, Dimension dimension, double& io) {
+    const YAML::Node node = find(key);
+    if (!node.IsDefined()) return;
+    if (isWord(node, kAuto)) {
+      io = 0;
+      return;
+    }
+    const std::optional<double> value = diagnostics_.quantity(map_, key, path_, dimension, io);
+    if (!value) return;
+    if (!(*value > 0)) {
+      diagnostics_.rejectValue(map_, key, path_, "must be > 0 or auto",
+                               physics::describeExpected(dimension) + ", or auto");
+      return;
+    }
+    io = *value;
+  }
+
+  template <class Int>
+  void integer(std::string_view key, Int& io, long long low, long long high, const char* example) {
+    const std::optional<long long> value =
+        diagnostics_.integer(map_, key, path_, static_cast<long long>(io));
+    if (!value) return;
+    if (*value < low || *value > high) {
+      const std::string requirement =
+          high == std::numeric_limits<long long>::max()
+              ? "must be >= " + std::to_string(low)
+              : "must be between " + std::to_string(low) + " and " + std::to_string(high);
+      diagnostics_.rejectValue(map_, key, path_, requirement,
+                               std::string("an integer, e.g. \"") + example + "\"");
+      return;
+    }
+    io = static_cast<Int>(*value);
+  }
+
+  void flag(std::string_view key, bool& io) {
+    const YAML::Node node = find(key);
+    if (!node.IsDefined()) return;
+    static constexpr std::string_view kTrue[] = {"true", "True", "TRUE"};
+    static constexpr std::string_view kFalse[] = {"false", "False", "FALSE"};
+    if (node.IsScalar()) {
+      for (const std::string_view word : kTrue) {
+        if (node.Scalar() == word) {
+          io = true;
+          return;
+        }
+      }
+      for (const std::string_view word : kFalse) {
+        if (node.Scalar() == word) {
+          io = false;
+          return;
+        }
+      }
+    }
+    diagnostics_.rejectNode(node, joinKeyPath(path_, key), "must be true or false",
+                            "true or false");
+  }
+
+  template <class Enum, size_t N>
+  void choice(std::string_view key, Enum& io, const Enum (&values)[N],
+              std::initializer_list<std::string_view> names) {
+    if (const std::optional<std::string> name =
+            diagnostics_.choice(map_, key, path_, names, std::string(toString(io)))) {
+      io = valueOf(values, *name, io);
+    }
+  }
+
+ private:
+  const YAML::Node& map_;
+  std::string path_;
+  Diagnostics& diagnostics_;
+};
+
+void readScenario(const YAML::Node& node, ScenarioConfig& config, Diagnostics& diagnostics) {
+  diagnostics.checkKeys(node, "scenario", {"name"});
+  const YAML::Node name = findKey(node, "name");
+  if (!name.IsDefined()) return;
+  if (!name.IsScalar() || name.Scalar().empty()) {
+    diagnostics.rejectNode(name, "scenario.name", "must be a non-empty name",
+                           "a name, e.g. quickstart");
+    return;
+  }
+  config.name = name.Scalar();
+}
+
+void readPlatelets(const YAML::Node& node, PlateletsConfig& platelets, Diagnostics& diagnostics) {
+  diagnostics.checkKeys(
+      node, "platelets",
+      {"count", "templates", "area_um2", "thickness", "buoyant_density", "inertial_density"});
+  if (!isMapOrAbsent(node)) return;
+  SectionReader reader(node, "platelets", diagnostics);
+  reader.integer("count", platelets.count, 1, kMaxCount, "500");
+  if (const std::optional<std::string> templates =
+          diagnostics.choice(node, "templates", "platelets", {"paper"}, platelets.templates)) {
+    platelets.templates = *templates;
+  }
+  reader.quantity("area_um2", Dimension::Dimensionless, platelets.area, positive, "must be > 0",
+                  kSquareMicrometre);
+  reader.quantity("thickness", Dimension::Length, platelets.thickness, positive, "must be > 0");
+  reader.quantity("buoyant_density", Dimension::Density, platelets.buoyantDensity, positive,
+                  "must be > 0");
+  reader.quantity("inertial_density", Dimension::Density, platelets.inertialDensity, positive,
+                  "must be > 0");
+}
+
+void readBox(const YAML::Node& node, BoxConfig& box, Diagnostics& diagnostics) {
+  diagnostics.checkKeys(
+      node, "box",
+      {"initial_void_ratio", "lateral_size", "seed", "min_initial_gap", "wall_friction"});
+  if (!isMapOrAbsent(node)) return;
+  SectionReader reader(node, "box", diagnostics);
+  reader.quantity("initial_void_ratio", Dimension::Dimensionless, box.initialVoidRatio, positive,
+                  "must be > 0");
+  reader.autoOrPositive("lateral_size", Dimension::Length, box.lateralSize);
+  reader.integer("seed", box.seed, 0, std::numeric_limits<long long>::max(), "1");
+  reader.quantity("min_initial_gap", Dimension::Length, box.minInitialGap, nonNegative,
+                  "must be >= 0");
+  reader.quantity("wall_friction", Dimension::Dimensionless, box.wallFriction, nonNegative,
+                  "must be >= 0");
+}
+
+void readIntegrator(const YAML::Node& node, IntegratorConfig& integrator,
+                    Diagnostics& diagnostics) {
+  diagnostics.checkKeys(node, "integrator",
+                        {"mode", "local_damping", "time_step", "skin", "free_step",
+                         "near_step_fraction", "gravity", "stiffness_safety"});
+  if (!isMapOrAbsent(node)) return;
+  SectionReader reader(node, "integrator", diagnostics);
+  reader.choice("mode", integrator.mode, kModes, {"quasi_static", "dynamic"});
+  reader.quantity("local_damping", Dimension::Dimensionless, integrator.localDamping, belowOne,
+                  "must be in [0, 1)");
+  reader.autoOrPositive("time_step", Dimension::Time, integrator.timeStep);
+  reader.quantity("skin", Dimension::Length, integrator.skin, positive, "must be > 0");
+  reader.quantity("free_step", Dimension::Length, integrator.freeStep, positive, "must be > 0");
+  reader.quantity("near_step_fraction", Dimension::Dimensionless, integrator.nearStepFraction,
+                  upToOne, "must be in (0, 1]");
+  reader.quantity("gravity", Dimension::Acceleration, integrator.gravity, nonNegative,
+                  "must be >= 0");
+  reader.quantity("stiffness_safety", Dimension::Dimensionless, integrator.stiffnessSafety,
+                  positive, "must be > 0");
+}
+
+void readSedimentation(const YAML::Node& node, SedimentationConfig& sedimentation,
+                       Diagnostics& diagnostics) {
+  diagnostics.checkKeys(node, "sedimentation",
+                        {"mean_force_ratio", "max_force_ratio", "rest_step", "max_steps",
+                         "check_every", "record_every"});
+  if (!isMapOrAbsent(node)) return;
+  SectionReader reader(node, "sedimentation", diagnostics);
+  reader.quantity("mean_force_ratio", Dimension::Dimensionless, sedimentation.meanForceRatio,
+                  positive, "must be > 0");
+  reader.quantity("max_force_ratio", Dimension::Dimensionless, sedimentation.maxForceRatio,
+                  positive, "must be > 0");
+  reader.quantity("rest_step", Dimension::Length, sedimentation.restStep, positive, "must be > 0");
+  const long long kMaxLong = std::numeric_limits<long long>::max();
+  const long long kMaxInt = std::numeric_limits<int>::max();
+  reader.integer("max_steps", sedimentation.maxSteps, 1, kMaxLong, "400000");
+  reader.integer("check_every", sedimentation.checkEvery, 1, kMaxInt, "50");
+  reader.integer("record_every", sedimentation.recordEvery, 1, kMaxInt, "2000");
+}
+
+const char* const kLevelsExpected =
+    "a list of increasing pressures, e.g. [10 kPa, 100 kPa, 1 MPa], or "
+    "{from: 1 kPa, to: 10 MPa, per_decade: 4}";
+
+// compression.levels: a list of strictly increasing pressures > 0, or {from, to, per_decade}
+// (each defaulting to 1 kPa, 10 MPa, 4). nullopt after reporting a problem.
+std::optional<std::vector<double>> readLevels(const YAML::Node& node, Diagnostics& diagnostics) {
+  const std::string path = "compression.levels";
+  if (node.IsSequence()) {
+    if (node.size() == 0) {
+      diagnostics.rejectNode(node, path, "must not be empty", kLevelsExpected);
+      return std::nullopt;
+    }
+    std::vector<double> levels;
+    bool ok = true;
+    std::optional<double> previous;  // the last valid level, for the order check
+    YAML::Node previousNode;
+    for (size_t i = 0; i < node.size(); ++i) {
+      const std::string elementPath = path + "[" + std::to_string(i) + "]";
+      const std::optional<double> level =
+          diagnostics.quantityOf(node[i], elementPath, Dimension::Pressure);
+      if (!level) {
+        ok = false;
+        continue;
+      }
+      if (!(*level > 0)) {
+        diagnostics.rejectNode(node[i], elementPath, "must be > 0",
+                               physics::describeExpected(Dimension::Pressure));
+        ok = false;
+        continue;
+      }
+      if (previous && !(*level > *previous)) {
+        diagnostics.rejectNode(
+            node[i], elementPath,
+            "must be greater than the previous level \"" + previousNode.Scalar() + "\"",
+            "strictly increasing levels");
+        ok = false;
+      }
+      previous = *level;
+      previousNode = node[i];
+      levels.push_back(*level);
+    }
+    if (!ok) return std::nullopt;
+    return levels;
+  }
+  if (!node.IsMap()) {
+    diagnostics.rejectNode(node, path, "must be a list of pressures or a map", kLevelsExpected);
+    return std::nullopt;
+  }
+  const size_t errorsBefore = diagnostics.items().size();
+  diagnostics.checkKeys(node, path, {"from", "to", "per_decade"});
+  double from = 1e-3, to = 10.0;
+  long long perDecade = 4;
+  SectionReader reader(node, path, diagnostics);
+  reader.quantity("from", Dimension::Pressure, from, positive, "must be > 0");
+  reader.quantity("to", Dimension::Pressure, to, positive, "must be > 0");
+  reader.integer("per_decade", perDecade, 1, kMaxPerDecade, "4");
+  if (diagnostics.items().size() != errorsBefore) return std::nullopt;
+  if (!(from < to)) {
+    const YAML::Node where = reader.find("to").IsDefined() ? reader.find("to") : node;
+    diagnostics.add(where, joinKeyPath(path, "to"),
+                    "must be greater than from, got from = " + pressureText(from) +
+                        ", to = " + pressureText(to),
+                    kLevelsExpected);
+    return std::nullopt;
+  }
+  const double steps = std::log10(to / from) * static_cast<double>(perDecade);
+  if (steps + 1 > static_cast<double>(kMaxLevels)) {
+    diagnostics.add(node, path, "gives more than " + std::to_string(kMaxLevels) + " levels",
+                    "fewer levels per decade or a narrower range");
+    return std::nullopt;
+  }
+  return defaultCompressionLevels(from, to, static_cast<int>(perDecade));
+}
+
+void readCompression(const YAML::Node& node, CompressionConfig& compression,
+                     Diagnostics& diagnostics) {
+  if (isWord(node, kNone)) {
+    compression.enabled = false;
+    return;
+  }
+  if (node.IsDefined() && node.IsScalar()) {
+    diagnostics.rejectNode(node, "compression", "must be a map of keys or none",
+                           "none, or keys enabled, control, levels, ...");
+    return;
+  }
+  diagnostics.checkKeys(
+      node, "compression",
+      {"enabled", "control", "levels", "stress_tolerance", "servo_gain", "max_steps_per_level",
+       "strain_per_step", "final_strain", "record_strain", "final_stress"});
+  if (!isMapOrAbsent(node)) return;
+  SectionReader reader(node, "compression", diagnostics);
+  reader.flag("enabled", compression.enabled);
+  reader.choice("control", compression.control, kControls, {"stress", "strain"});
+  const YAML::Node levels = findKey(node, "levels");
+  if (levels.IsDefined()) {
+    if (std::optional<std::vector<double>> read = readLevels(levels, diagnostics)) {
+      compression.levels = std::move(*read);
+    }
+  }
+  reader.quantity("stress_tolerance", Dimension::Dimensionless, compression.stressTolerance,
+                  positive, "must be > 0");
+  reader.quantity("servo_gain", Dimension::Dimensionless, compression.servoGain, upToOne,
+                  "must be in (0, 1]");
+  reader.integer("max_steps_per_level", compression.maxStepsPerLevel, 1,
+                 std::numeric_limits<long long>::max(), "100000");
+  reader.quantity("strain_per_step", Dimension::Dimensionless, compression.strainPerStep, openUnit,
+                  "must be in (0, 1)");
+  reader.quantity("final_strain", Dimension::Dimensionless, compression.finalStrain, openUnit,
+                  "must be in (0, 1)");
+  reader.quantity("record_strain", Dimension::Dimensionless, compression.recordStrain, positive,
+                  "must be > 0");
+  if (isWord(findKey(node, "final_stress"), kNone)) {
+    compression.finalStress = 0;
+  } else {
+    reader.quantity("final_stress", Dimension::Pressure, compression.finalStress, nonNegative,
+                    "must be >= 0 (0 or none: no stress limit)");
+  }
+}
+
+void readOutput(const YAML::Node& node, OutputConfig& output, Diagnostics& diagnostics) {
+  diagnostics.checkKeys(node, "output", {"states", "paraview", "log_interval"});
+  if (!isMapOrAbsent(node)) return;
+  SectionReader reader(node, "output", diagnostics);
+  reader.flag("states", output.states);
+  reader.flag("paraview", output.paraview);
+  // Wall-clock seconds, kept in SI.
+  reader.seconds("log_interval", output.logInterval);
+}
+
+}  // namespace
+
+const char* toString(IntegratorMode mode) {
+  switch (mode) {
+    case IntegratorMode::QuasiStatic:
+      return "quasi_static";
+    case IntegratorMode::Dynamic:
+      return "dynamic";
+  }
+  return "unknown";
+}
+
+const char* toString(CompressionControl control) {
+  switch (control) {
+    case CompressionControl::Stress:
+      return "stress";
+    case CompressionControl::Strain:
+      return "strain";
+  }
+  return "unknown";
+}
+
+std::vector<double> defaultCompressionLevels(double from, double to, int perDecade) {
+  std::vector<double> levels;
+  if (!(from > 0) || !(to >= from) || !std::isfinite(to) || perDecade < 1) return levels;
+  // Steps of a full 1/perDecade decade that stay below `to` (with a slack of 1e-6 step so that a
+  // `to` on the grid is not doubled by round-off), then `to` itself.
+  const double steps = std::log10(to / from) * perDecade;
+  const long long below = static_cast<long long>(std::ceil(steps - 1e-6));
+  // A power-of-ten `from` gives exact powers of ten at the decade points.
+  const double fromDecade = std::round(std::log10(from));
+  const bool fromIsDecade = std::pow(10.0, fromDecade) == from;
+  for (long long k = 0; k < below; ++k) {
+    if (fromIsDecade && k % perDecade == 0) {
+      levels.push_back(std::pow(10.0, fromDecade + static_cast<double>(k / perDecade)));
+    } else {
+      levels.push_back(from * std::pow(10.0, static_cast<double>(k) / perDecade));
+    }
+  }
+  levels.push_back(to);
+  return levels;
+}
+
+std::optional<ScenarioConfig> loadScenarioConfig(const std::string& path,
+                                                 Diagnostics& diagnostics) {
+  const size_t errorsBefore = diagnostics.items().size();
+  const std::optional<YAML::Node> loaded = loadYamlFile(path, diagnostics);
+  if (!loaded) return std::nullopt;
+  const YAML::Node& root = *loaded;
+  if (root.IsDefined() && !root.IsNull() && !root.IsMap()) {
+    diagnostics.rejectNode(root, "",
+                           "the file must be a map with keys scenario, platelets, box, medium, "
+                           "interaction, integrator, sedimentation, compression, output",
+                           "a scenario file (docs/input-reference.md)");
+    return std::nullopt;
+  }
+  diagnostics.checkKeys(root, "",
+                        {"scenario", "platelets", "box", "medium", "interaction", "integrator",
+                         "sedimentation", "compression", "output"});
+
+  ScenarioConfig config;
+  config.sourceFile = path;
+  config.name = std::filesystem::path(path).stem().string();
+  readScenario(findKey(root, "scenario"), config, diagnostics);
+  readPlatelets(findKey(root, "platelets"), config.platelets, diagnostics);
+  readBox(findKey(root, "box"), config.box, diagnostics);
+  config.medium = readMedium(findKey(root, "medium"), "medium", diagnostics);
+  config.interaction = readInteraction(findKey(root, "interaction"), "interaction", diagnostics);
+  readIntegrator(findKey(root, "integrator"), config.integrator, diagnostics);
+  readSedimentation(findKey(root, "sedimentation"), config.sedimentation, diagnostics);
+  readCompression(findKey(root, "compression"), config.compression, diagnostics);
+  readOutput(findKey(root, "output"), config.output, diagnostics);
+
+  if (diagnostics.items().size() != errorsBefore) return std::nullopt;
+  return config;
+}
+
+YAML::Node describeScenario(const ScenarioConfig& config) {
+  YAML::Node root(YAML::NodeType::Map);
+
+  YAML::Node scenario(YAML::NodeType::Map);
+  scenario["name"] = config.name;
+  root["scenario"] = scenario;
+
+  const PlateletsConfig& p = config.platelets;
+  YAML::Node platelets(YAML::NodeType::Map);
+  platelets["count"] = std::to_string(p.count);
+  platelets["templates"] = p.templates;
+  platelets["area_um2"] =
+      exactText(p.area, {{kSquareMicrometre, ""}}, [&](const std::string& text) {
+        const Result<double> parsed =
+            physics::parseQuantity(text, Dimension::Dimensionless, kSquareMicrometre);
+        return parsed.ok() && parsed.value() == p.area;
+      });
+  platelets["thickness"] = lengthText(p.thickness);
+  platelets["buoyant_density"] =
+      quantityText(p.buoyantDensity, Dimension::Density, {{units::kKgPerM3, "kg/m^3"}});
+  platelets["inertial_density"] =
+      quantityText(p.inertialDensity, Dimension::Density, {{units::kKgPerM3, "kg/m^3"}});
+  root["platelets"] = platelets;
+
+  const BoxConfig& b = config.box;
+  YAML::Node box(YAML::NodeType::Map);
+  box["initial_void_ratio"] = shortest(b.initialVoidRatio);
+  box["lateral_size"] = b.lateralSize > 0 ? lengthText(b.lateralSize) : std::string(kAuto);
+  box["seed"] = std::to_string(b.seed);
+  box["min_initial_gap"] = lengthText(b.minInitialGap);
+  box["wall_friction"] = shortest(b.wallFriction);
+  root["box"] = box;
+
+  root["medium"] = describeMedium(config.medium);
+  root["interaction"] = describeInteraction(config.interaction);
+
+  const IntegratorConfig& i = config.integrator;
+  YAML::Node integrator(YAML::NodeType::Map);
+  integrator["mode"] = std::string(toString(i.mode));
+  integrator["local_damping"] = shortest(i.localDamping);
+  integrator["time_step"] =
+      i.timeStep > 0 ? quantityText(i.timeStep, Dimension::Time,
+                                    {{1.0, "ns"}, {1e3, "us"}, {1e-3, "ps"}, {1e6, "ms"}})
+                     : std::string(kAuto);
+  integrator["skin"] = lengthText(i.skin);
+  integrator["free_step"] = lengthText(i.freeStep);
+  integrator["near_step_fraction"] = shortest(i.nearStepFraction);
+  integrator["gravity"] =
+      quantityText(i.gravity, Dimension::Acceleration,
+                   {{units::kMetre / (units::kSecond * units::kSecond), "m/s^2"}});
+  integrator["stiffness_safety"] = shortest(i.stiffnessSafety);
+  root["integrator"] = integrator;
+
+  const SedimentationConfig& s = config.sedimentation;
+  YAML::Node sedimentation(YAML::NodeType::Map);
+  sedimentation["mean_force_ratio"] = shortest(s.meanForceRatio);
+  sedimentation["max_force_ratio"] = shortest(s.maxForceRatio);
+  sedimentation["rest_step"] = lengthText(s.restStep);
+  sedimentation["max_steps"] = std::to_string(s.maxSteps);
+  sedimentation["check_every"] = std::to_string(s.checkEvery);
+  sedimentation["record_every"] = std::to_string(s.recordEvery);
+  root["sedimentation"] = sedimentation;
+
+  const CompressionConfig& c = config.compression;
+  YAML::Node compression(YAML::NodeType::Map);
+  compression["enabled"] = c.enabled;
+  compression["control"] = std::string(toString(c.control));
+  YAML::Node levels(YAML::NodeType::Sequence);
+  for (const double level : c.levels) levels.push_back(levelText(level));
+  compression["levels"] = levels;
+  compression["stress_tolerance"] = shortest(c.stressTolerance);
+  compression["servo_gain"] = shortest(c.servoGain);
+  compression["max_steps_per_level"] = std::to_string(c.maxStepsPerLevel);
+  compression["strain_per_step"] = shortest(c.strainPerStep);
+  compression["final_strain"] = shortest(c.finalStrain);
+  compression["record_strain"] = shortest(c.recordStrain);
+  compression["final_stress"] =
+      c.finalStress > 0 ? pressureText(c.finalStress) : std::string(kNone);
+  root["compression"] = compression;
+
+  const OutputConfig& o = config.output;
+  YAML::Node output(YAML::NodeType::Map);
+  output["states"] = o.states;
+  output["paraview"] = o.paraview;
+  // Seconds (SI), read back as parseQuantity(text) / kSecond.
+  output["log_interval"] = exactText(
+      o.logInterval, {{1.0, "s"}, {60.0, "min"}, {1e-3, "ms"}}, [&](const std::string& text) {
+        const Result<double> parsed = physics::parseQuantity(text, Dimension::Time);
+        return parsed.ok() && parsed.value() / units::kSecond == o.logInterval;
+      });
+  root["output"] = output;
+  return root;
+}
+
+}  // namespace claydem::engine

@@ -1,0 +1,141 @@
+// Input of `claydem run SCENARIO.yaml` (SPEC 1, 9-12): the platelets and the box, the
+// shared `medium:` and `interaction:` sections, the integrator and the two stages of the
+// protocol (sedimentation, then one-dimensional compression). Every key, its unit and its
+// default are listed in docs/input-reference.md; every artificial parameter of the
+// quasi-static scheme is a key here with a documented default (docs/engine.md). Every
+// section and every key may be omitted (an empty file is the paper's scenario).
+//
+// scenario:      {name: quickstart}                       (default: the file's stem)
+// platelets:     {count: 500, templates: paper, area_um2: 0.64 (bare number in um^2),
+//                 thickness: 40 nm, buoyant_density: 1650 kg/m^3,
+//                 inertial_density: 1650 kg/m^3}
+// box:           {initial_void_ratio: 21.0, lateral_size: auto | "2.4 um", seed: 1,
+//                 min_initial_gap: 20 nm, wall_friction: 0}
+// medium, interaction: as for `claydem pair` (engine/config/config_sections.hpp)
+// integrator:    {mode: quasi_static | dynamic, local_damping: 0.7, time_step: auto | "5 us",
+//                 skin: 20 nm, free_step: 5 nm, near_step_fraction: 0.1,
+//                 gravity: 9.81 m/s^2, stiffness_safety: 2.0}
+// sedimentation: {mean_force_ratio: 1e-4, max_force_ratio: 1e-2, rest_step: 1e-4 nm,
+//                 max_steps: 400000, check_every: 50, record_every: 2000}
+// compression:   none, or {enabled: true, control: stress | strain,
+//                 levels: {from: 1 kPa, to: 10 MPa, per_decade: 4} or a list of pressures,
+//                 stress_tolerance: 0.02, servo_gain: 0.5, max_steps_per_level: 100000,
+//                 strain_per_step: 2e-6, final_strain: 0.5, record_strain: 0.01,
+//                 final_stress: none | "5 MPa"}
+// output:        {states: true, paraview: true, log_interval: "10 s"}
+//
+// Defaults are written as the loader computes them (number times unit factor), so that an
+// omitted key and the same value written out give bitwise the same double.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/config/yaml_diagnostics.hpp"
+#include "physics/medium.hpp"
+#include "physics/pair_interaction.hpp"
+#include "physics/units.hpp"
+
+namespace claydem::engine {
+
+struct PlateletsConfig {
+  int count = 500;                  // N_p (paper: 500), 1 .. 1e6
+  std::string templates = "paper";  // template set; only "paper" (SPEC 2: 9 octagons)
+  // Planar area of every template [nm^2] (paper 2.4: 0.64 um^2).
+  double area = 0.64 * (units::kMicrometre * units::kMicrometre);
+  double thickness = 40.0;  // [nm] (0.04 um)
+  // For the weight [ag/nm^3] (1650 kg/m^3 "considering buoyancy", paper 2.5).
+  double buoyantDensity = 1650 * units::kKgPerM3;
+  double inertialDensity = 1650 * units::kKgPerM3;  // for the true inertia [ag/nm^3]
+};
+
+struct BoxConfig {
+  double initialVoidRatio = 21.0;  // e of the generated cloud (paper 2.5)
+  double lateralSize = 0;          // square cross-section side [nm]; 0: automatic (docs/engine.md)
+  unsigned long long seed = 1;     // random generator seed for positions, orientations, templates
+  double minInitialGap = 20.0;     // smallest solid-solid and solid-wall gap at generation [nm]
+  double wallFriction = 0.0;       // platelet-wall Coulomb friction (SPEC 9: 0, lubricated)
+};
+
+enum class IntegratorMode { QuasiStatic, Dynamic };
+const char* toString(IntegratorMode mode);
+
+struct IntegratorConfig {
+  IntegratorMode mode = IntegratorMode::QuasiStatic;
+  double localDamping = 0.7;      // alpha of PFC's local non-viscous damping (SPEC 10)
+  double timeStep = 0;            // [ns]; 0: automatic rule (docs/engine.md)
+  double skin = 20.0;             // broad-phase skin beyond the cut-off [nm]
+  double freeStep = 5.0;          // largest displacement per step of a body with no
+                                  // neighbour within cut-off + skin [nm]
+  double nearStepFraction = 0.1;  // largest displacement per step of an interacting body,
+                                  // as a fraction of the mechanical gap d_m
+  // [nm/ns^2] (9.81 m/s^2), along -z; >= 0.
+  double gravity = 9.81 * (units::kMetre / (units::kSecond * units::kSecond));
+  double stiffnessSafety = 2.0;  // scaled mass = safety * (sum of stiffnesses) * dt^2
+};
+
+struct SedimentationConfig {
+  double meanForceRatio = 1e-4;  // mean unbalanced-force ratio at rest (SPEC 10)
+  double maxForceRatio = 1e-2;   // largest per-body ratio at rest
+  double restStep = 1e-4;        // largest displacement per step at rest [nm]
+  long long maxSteps = 400000;   // the stage stops (and says so) after this many steps
+  int checkEvery = 50;           // steps between rest checks
+  int recordEvery = 2000;        // steps between rows of sedimentation.csv
+};
+
+enum class CompressionControl { Stress, Strain };
+const char* toString(CompressionControl control);
+
+// Compression levels [MPa] from `from` to `to`, `perDecade` per decade: from * 10^(k /
+// perDecade) for k = 0, 1, ... below `to`, then `to` itself (so both ends are levels; if `to`
+// is not on the grid, the last step is shorter). Decade points of a power-of-ten `from` are
+// the exact powers of ten (1 kPa .. 10 MPa at 4 per decade: 17 levels, 10^(-3 + k/4) MPa).
+// Empty unless 0 < from <= to and perDecade >= 1.
+std::vector<double> defaultCompressionLevels(double from = 1e-3, double to = 10.0,
+                                             int perDecade = 4);
+
+struct CompressionConfig {
+  CompressionControl control = CompressionControl::Stress;
+  // Stress control: the target vertical stresses [MPa], strictly increasing, > 0; default
+  // 1 kPa .. 10 MPa, 4 per decade.
+  std::vector<double> levels = defaultCompressionLevels();
+  double stressTolerance = 0.02;        // |p_top - target| / target at equilibrium
+  double servoGain = 0.5;               // fraction of the stress error corrected per step (docs)
+  long long maxStepsPerLevel = 100000;  // a level stops (and says so) after this many steps
+  double strainPerStep = 2e-6;          // strain control: top-wall strain increment per step
+  double finalStrain = 0.5;             // strain control: stop at this vertical strain
+  double recordStrain = 0.01;           // strain control: record a state every this much strain
+  double finalStress = 0;               // strain control: also stop at this stress [MPa]; 0: none
+  bool enabled = true;                  // `compression: none` (or enabled: false) skips the stage
+};
+
+struct OutputConfig {
+  bool states = true;         // states/*.csv (SPEC 12)
+  bool paraview = true;       // ParaView files of the platelets
+  double logInterval = 10.0;  // wall-clock seconds between log lines when not on a
+                              // terminal (SI seconds, not internal ns)
+};
+
+struct ScenarioConfig {
+  std::string sourceFile;
+  std::string name;  // scenario.name, default: the file's stem
+  PlateletsConfig platelets;
+  BoxConfig box;
+  physics::MediumParams medium;
+  physics::InteractionParams interaction;
+  IntegratorConfig integrator;
+  SedimentationConfig sedimentation;
+  CompressionConfig compression;
+  OutputConfig output;
+};
+
+// Loads and validates; on failure `diagnostics` holds every problem found and the result is
+// nullopt.
+std::optional<ScenarioConfig> loadScenarioConfig(const std::string& path, Diagnostics& diagnostics);
+
+// The resolved configuration with every default and unit (written to the run folder as
+// resolved.yaml; loadScenarioConfig reads it back to the same values).
+YAML::Node describeScenario(const ScenarioConfig& config);
+
+}  // namespace claydem::engine

@@ -1,0 +1,20 @@
+# Quick start: 150 platelets settle in sea water (0.16 mol/L) and are compressed to 1 MPa.
+# Every key not given takes its default (docs/input-reference.md). The step budgets below
+# keep the run to a few minutes on 2 cores; a stage that hits its budget says so in the log,
+# in the CSVs (converged = 0) and in summary.json.
+scenario:
+  name: quickstart
+platelets:
+  count: 150
+box:
+  initial_void_ratio: 21.0
+  seed: 1
+medium:
+  concentration: 0.16 mol/L
+sedimentation:
+  max_steps: 20000
+  record_every: 5000
+compression:
+  control: stress
+  levels: {from: 1 kPa, to: 1 MPa, per_decade: 4}
+  max_steps_per_level: 6000

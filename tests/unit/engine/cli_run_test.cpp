@@ -1,0 +1,203 @@
+// `claydem run` end to end on a small scenario (issue 3): the same input on 1 and 2 threads
+// gives identical output files (apart from wall-clock times), e and I_F recomputed from a
+// state file equal the values the run reported, the run folder holds what SPEC 12 lists,
+// and bad input or an occupied folder is refused with exit status 2.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "engine/observe/observables.hpp"
+#include "engine/output/state_files.hpp"
+#include "geometry/templates.hpp"
+
+namespace claydem {
+namespace {
+
+namespace fs = std::filesystem;
+
+int runCli(const std::string& args) {
+  const std::string command = std::string(CLAYDEM_CLI_PATH) + " " + args + " > /dev/null 2>&1";
+  const int raw = std::system(command.c_str());
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+fs::path freshDir(const std::string& name) {
+  const fs::path d =
+      fs::temp_directory_path() / ("claydem_run_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) out.push_back(cell);
+  return out;
+}
+
+// The CSV without the wall-clock column (the only thing allowed to differ between runs).
+std::string withoutWallTime(const std::string& csv) {
+  std::stringstream in(csv);
+  std::string line, out;
+  int column = -1;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells = split(line);
+    if (column < 0) {
+      for (std::size_t k = 0; k < cells.size(); ++k) {
+        if (cells[k] == "wall_time_s") column = static_cast<int>(k);
+      }
+    }
+    if (column >= 0 && column < static_cast<int>(cells.size())) cells.erase(cells.begin() + column);
+    for (const std::string& c : cells) out += c + ",";
+    out += "\n";
+  }
+  return out;
+}
+
+const std::string kScenario = std::string(CLAYDEM_SOURCE_DIR) + "/tests/support/run/small.yaml";
+
+class CliRun : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    one_ = freshDir("t1");
+    two_ = freshDir("t2");
+    ASSERT_EQ(runCli("run " + kScenario + " --out " + one_.string() + " --threads 1"), 0);
+    ASSERT_EQ(runCli("run " + kScenario + " --out " + two_.string() + " --threads 2"), 0);
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(one_);
+    fs::remove_all(two_);
+  }
+  static fs::path one_, two_;
+};
+fs::path CliRun::one_, CliRun::two_;
+
+TEST_F(CliRun, RunFolderHoldsWhatSpec12Lists) {
+  for (const char* f : {"resolved.yaml", "sedimentation.csv", "compression.csv", "summary.json",
+                        "templates.json", "states.pvd", "states/sedimentation.csv",
+                        "states/initial.csv", "states/sedimentation.vtp"}) {
+    EXPECT_TRUE(fs::exists(one_ / f)) << f;
+  }
+  const std::string header = slurp(one_ / "compression.csv").substr(0, 400);
+  for (const char* column : {"p_kPa", ",e,", "Iv", "CN", "CN_contact", "IF", "state"}) {
+    EXPECT_NE(header.find(column), std::string::npos) << column;
+  }
+  EXPECT_NE(slurp(one_ / "summary.json").find("\"e_sedimentation\""), std::string::npos);
+}
+
+TEST_F(CliRun, OneAndTwoThreadsGiveIdenticalFiles) {
+  for (const char* f : {"sedimentation.csv", "compression.csv"}) {
+    EXPECT_EQ(withoutWallTime(slurp(one_ / f)), withoutWallTime(slurp(two_ / f))) << f;
+  }
+  int states = 0;
+  for (const auto& entry : fs::directory_iterator(one_ / "states")) {
+    const fs::path other = two_ / "states" / entry.path().filename();
+    ASSERT_TRUE(fs::exists(other)) << other;
+    EXPECT_EQ(slurp(entry.path()), slurp(other)) << entry.path().filename();
+    ++states;
+  }
+  EXPECT_GT(states, 5);
+}
+
+TEST_F(CliRun, VoidRatioAndFabricFromTheStateFileMatchTheRun) {
+  const std::string csv = slurp(one_ / "compression.csv");
+  std::stringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = split(line);
+  auto column = [&](const std::string& name) {
+    for (std::size_t k = 0; k < header.size(); ++k)
+      if (header[k] == name) return k;
+    ADD_FAILURE() << "no column " << name;
+    return std::size_t{0};
+  };
+  int rows = 0;
+  const std::vector<geometry::Prism> templates = geometry::paperTemplates();
+  while (std::getline(in, line)) {
+    const std::vector<std::string> cells = split(line);
+    const Result<engine::Configuration> state =
+        engine::parseStateCsv(slurp(one_ / "states" / (cells[column("state")] + ".csv")));
+    ASSERT_TRUE(state) << state.error();
+    const double e = engine::voidRatio(templates, state.value());
+    const double fabric = engine::fabricIndex(engine::fabricTensor(state.value()));
+    // The CSV carries 10 significant digits.
+    EXPECT_NEAR(e, std::stod(cells[column("e")]), 1e-9 * e);
+    EXPECT_NEAR(fabric, std::stod(cells[column("IF")]), 1e-9);
+    ++rows;
+  }
+  EXPECT_EQ(rows, 3);
+}
+
+// Columns of a CSV by name.
+std::vector<std::vector<double>> columns(const std::string& csv,
+                                         const std::vector<std::string>& names) {
+  std::stringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = split(line);
+  std::vector<std::size_t> index;
+  for (const std::string& n : names) {
+    std::size_t k = 0;
+    while (k < header.size() && header[k] != n) ++k;
+    EXPECT_LT(k, header.size()) << n;
+    index.push_back(k);
+  }
+  std::vector<std::vector<double>> out(names.size());
+  while (std::getline(in, line)) {
+    const std::vector<std::string> cells = split(line);
+    for (std::size_t c = 0; c < names.size(); ++c) out[c].push_back(std::stod(cells.at(index[c])));
+  }
+  return out;
+}
+
+TEST(CliRunCompression, VoidRatioFallsWhileCoordinationAndFabricRise) {
+  const fs::path dir = freshDir("compression");
+  ASSERT_EQ(runCli("run " + std::string(CLAYDEM_SOURCE_DIR) +
+                   "/tests/support/run/compression.yaml --out " + dir.string()),
+            0);
+  const auto c = columns(slurp(dir / "compression.csv"), {"p_kPa", "e", "CN", "IF", "szz_kPa"});
+  ASSERT_EQ(c[0].size(), 4u);
+  for (std::size_t k = 1; k < c[0].size(); ++k) {
+    EXPECT_GT(c[0][k], c[0][k - 1]) << "p rises";
+    EXPECT_LT(c[1][k], c[1][k - 1]) << "e falls";
+  }
+  EXPECT_GT(c[2].back(), c[2].front() + 1.0) << "C_N rises";
+  EXPECT_GT(c[3].back(), c[3].front() + 0.1) << "I_F rises";
+  // The top wall's stress and the contact (Love-Weber) stress agree in order of magnitude.
+  EXPECT_GT(c[4].back(), 0.3 * c[0].back());
+  EXPECT_LT(c[4].back(), 3.0 * c[0].back());
+  fs::remove_all(dir);
+}
+
+TEST(CliRunInput, BadInputAndOccupiedFolderAreRefused) {
+  const fs::path dir = freshDir("bad");
+  const fs::path bad =
+      fs::temp_directory_path() / ("claydem_bad_" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(bad) << "platelets: {cuont: 3}\n";
+  EXPECT_EQ(runCli("run " + bad.string() + " --out " + dir.string()), 2);
+  EXPECT_FALSE(fs::exists(dir));
+  fs::create_directories(dir);
+  std::ofstream(dir / "summary.json") << "{}\n";
+  EXPECT_EQ(runCli("run " + kScenario + " --out " + dir.string()), 2);
+  EXPECT_EQ(slurp(dir / "summary.json"), "{}\n");
+  fs::remove_all(dir);
+  fs::remove(bad);
+}
+
+}  // namespace
+}  // namespace claydem

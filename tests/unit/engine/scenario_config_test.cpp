@@ -1,0 +1,587 @@
+// engine/config/scenario_config: the `claydem run` input (SPEC 1, 9-12). Defaults of a
+// minimal file, every section read in internal units, every error of a bad file collected
+// with its position, key path and nearest-key suggestion, the two forms of
+// compression.levels, and the exact round trip of the resolved description.
+#include "engine/config/scenario_config.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "engine/config/config_sections.hpp"
+#include "physics/units.hpp"
+
+namespace claydem::engine {
+namespace {
+
+const std::string kFixtures = std::string(CLAYDEM_SOURCE_DIR) + "/tests/support/scenario/";
+
+void expectSame(const ScenarioConfig& a, const ScenarioConfig& b) {
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.platelets.count, b.platelets.count);
+  EXPECT_EQ(a.platelets.templates, b.platelets.templates);
+  EXPECT_EQ(a.platelets.area, b.platelets.area);
+  EXPECT_EQ(a.platelets.thickness, b.platelets.thickness);
+  EXPECT_EQ(a.platelets.buoyantDensity, b.platelets.buoyantDensity);
+  EXPECT_EQ(a.platelets.inertialDensity, b.platelets.inertialDensity);
+  EXPECT_EQ(a.box.initialVoidRatio, b.box.initialVoidRatio);
+  EXPECT_EQ(a.box.lateralSize, b.box.lateralSize);
+  EXPECT_EQ(a.box.seed, b.box.seed);
+  EXPECT_EQ(a.box.minInitialGap, b.box.minInitialGap);
+  EXPECT_EQ(a.box.wallFriction, b.box.wallFriction);
+
+  EXPECT_EQ(a.medium.temperature, b.medium.temperature);
+  EXPECT_EQ(a.medium.ionDensity, b.medium.ionDensity);
+  EXPECT_EQ(a.medium.valence, b.medium.valence);
+  EXPECT_EQ(a.medium.relativePermittivity, b.medium.relativePermittivity);
+  EXPECT_EQ(a.medium.surfacePotential, b.medium.surfacePotential);
+  EXPECT_EQ(a.medium.hamaker, b.medium.hamaker);
+  EXPECT_EQ(a.medium.debyeConvention, b.medium.debyeConvention);
+  EXPECT_EQ(a.interaction.integration, b.interaction.integration);
+  EXPECT_EQ(a.interaction.bands, b.interaction.bands);
+  EXPECT_EQ(a.interaction.cutoff, b.interaction.cutoff);
+  EXPECT_EQ(a.interaction.mechanicalGap, b.interaction.mechanicalGap);
+  EXPECT_EQ(a.interaction.vdwSwitchAngle, b.interaction.vdwSwitchAngle);
+  EXPECT_EQ(a.interaction.skipDoubleLayerAbove, b.interaction.skipDoubleLayerAbove);
+  EXPECT_EQ(a.interaction.skipVdwFrom, b.interaction.skipVdwFrom);
+  EXPECT_EQ(a.interaction.skipVdwTo, b.interaction.skipVdwTo);
+  EXPECT_EQ(a.interaction.parallelTolerance, b.interaction.parallelTolerance);
+  EXPECT_EQ(a.interaction.contactModulus, b.interaction.contactModulus);
+  EXPECT_EQ(a.interaction.normalStiffness, b.interaction.normalStiffness);
+  EXPECT_EQ(a.interaction.stiffnessRatio, b.interaction.stiffnessRatio);
+  EXPECT_EQ(a.interaction.friction, b.interaction.friction);
+  EXPECT_EQ(a.interaction.rollingFriction, b.interaction.rollingFriction);
+  EXPECT_EQ(a.interaction.contactRadius, b.interaction.contactRadius);
+
+  EXPECT_EQ(a.integrator.mode, b.integrator.mode);
+  EXPECT_EQ(a.integrator.localDamping, b.integrator.localDamping);
+  EXPECT_EQ(a.integrator.timeStep, b.integrator.timeStep);
+  EXPECT_EQ(a.integrator.skin, b.integrator.skin);
+  EXPECT_EQ(a.integrator.freeStep, b.integrator.freeStep);
+  EXPECT_EQ(a.integrator.nearStepFraction, b.integrator.nearStepFraction);
+  EXPECT_EQ(a.integrator.gravity, b.integrator.gravity);
+  EXPECT_EQ(a.integrator.stiffnessSafety, b.integrator.stiffnessSafety);
+  EXPECT_EQ(a.sedimentation.meanForceRatio, b.sedimentation.meanForceRatio);
+  EXPECT_EQ(a.sedimentation.maxForceRatio, b.sedimentation.maxForceRatio);
+  EXPECT_EQ(a.sedimentation.restStep, b.sedimentation.restStep);
+  EXPECT_EQ(a.sedimentation.maxSteps, b.sedimentation.maxSteps);
+  EXPECT_EQ(a.sedimentation.checkEvery, b.sedimentation.checkEvery);
+  EXPECT_EQ(a.sedimentation.recordEvery, b.sedimentation.recordEvery);
+  EXPECT_EQ(a.compression.control, b.compression.control);
+  EXPECT_EQ(a.compression.levels, b.compression.levels);
+  EXPECT_EQ(a.compression.stressTolerance, b.compression.stressTolerance);
+  EXPECT_EQ(a.compression.servoGain, b.compression.servoGain);
+  EXPECT_EQ(a.compression.maxStepsPerLevel, b.compression.maxStepsPerLevel);
+  EXPECT_EQ(a.compression.strainPerStep, b.compression.strainPerStep);
+  EXPECT_EQ(a.compression.finalStrain, b.compression.finalStrain);
+  EXPECT_EQ(a.compression.recordStrain, b.compression.recordStrain);
+  EXPECT_EQ(a.compression.finalStress, b.compression.finalStress);
+  EXPECT_EQ(a.compression.enabled, b.compression.enabled);
+  EXPECT_EQ(a.output.states, b.output.states);
+  EXPECT_EQ(a.output.paraview, b.output.paraview);
+  EXPECT_EQ(a.output.logInterval, b.output.logInterval);
+}
+
+// Scenario files written into a private temporary folder.
+class ScenarioFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    folder_ = std::filesystem::temp_directory_path() /
+              ("claydem_scenario_config_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(folder_);
+  }
+  void TearDown() override { std::filesystem::remove_all(folder_); }
+
+  std::string write(const std::string& name, const std::string& text) {
+    const std::string path = (folder_ / name).string();
+    std::ofstream(path) << text;
+    return path;
+  }
+
+  // Loads `text` as s.yaml; `errors` holds the formatted diagnostics.
+  std::optional<ScenarioConfig> load(const std::string& text) {
+    const std::string path = write("s.yaml", text);
+    Diagnostics diagnostics("s.yaml");
+    std::optional<ScenarioConfig> config = loadScenarioConfig(path, diagnostics);
+    errors = diagnostics.format();
+    EXPECT_EQ(config.has_value(), diagnostics.empty());
+    return config;
+  }
+
+  // Writes the description as resolved.yaml and loads it back.
+  ScenarioConfig roundTrip(const ScenarioConfig& config) {
+    const std::string path = write("resolved.yaml", YAML::Dump(describeScenario(config)));
+    Diagnostics diagnostics("resolved.yaml");
+    const std::optional<ScenarioConfig> back = loadScenarioConfig(path, diagnostics);
+    EXPECT_TRUE(back.has_value()) << diagnostics.format() << "\n"
+                                  << YAML::Dump(describeScenario(config));
+    return back.value_or(ScenarioConfig{});
+  }
+
+  std::filesystem::path folder_;
+  std::string errors;
+};
+
+TEST(ScenarioEnums, Names) {
+  EXPECT_STREQ(toString(IntegratorMode::QuasiStatic), "quasi_static");
+  EXPECT_STREQ(toString(IntegratorMode::Dynamic), "dynamic");
+  EXPECT_STREQ(toString(CompressionControl::Stress), "stress");
+  EXPECT_STREQ(toString(CompressionControl::Strain), "strain");
+}
+
+TEST(CompressionLevels, DefaultIsOneKilopascalToTenMegapascalsFourPerDecade) {
+  const std::vector<double> levels = defaultCompressionLevels();
+  ASSERT_EQ(levels.size(), 17u);
+  for (int k = 0; k <= 16; ++k) {
+    EXPECT_NEAR(levels[k], std::pow(10.0, -3.0 + k / 4.0), 1e-15 * levels[k]) << k;
+    if (k > 0) {
+      EXPECT_GT(levels[k], levels[k - 1]);
+    }
+  }
+  // Exactly the powers of ten at the decade points.
+  EXPECT_EQ(levels[0], 1e-3);
+  EXPECT_EQ(levels[4], 1e-2);
+  EXPECT_EQ(levels[8], 0.1);
+  EXPECT_EQ(levels[12], 1.0);
+  EXPECT_EQ(levels[16], 10.0);
+  EXPECT_EQ(ScenarioConfig{}.compression.levels, levels);
+}
+
+TEST(CompressionLevels, OtherRanges) {
+  EXPECT_EQ(defaultCompressionLevels(1e-2, 1.0, 1), (std::vector<double>{1e-2, 0.1, 1.0}));
+  // `to` off the grid: the last step is shorter.
+  EXPECT_EQ(defaultCompressionLevels(1e-3, 5.0, 1), (std::vector<double>{1e-3, 1e-2, 0.1, 1, 5}));
+  // A `from` that is not a power of ten: from * 10^(k / perDecade), last snapped to `to`.
+  const std::vector<double> levels = defaultCompressionLevels(2e-3, 2.0, 2);
+  ASSERT_EQ(levels.size(), 7u);
+  EXPECT_EQ(levels[0], 2e-3);
+  EXPECT_EQ(levels[2], 2e-3 * 10.0);
+  EXPECT_NEAR(levels[3], 2e-3 * std::pow(10.0, 1.5), 1e-15);
+  EXPECT_EQ(levels[6], 2.0);
+  EXPECT_EQ(defaultCompressionLevels(1.0, 1.0, 4), (std::vector<double>{1.0}));
+  EXPECT_TRUE(defaultCompressionLevels(0.0, 1.0, 4).empty());
+  EXPECT_TRUE(defaultCompressionLevels(1.0, 0.5, 4).empty());
+  EXPECT_TRUE(defaultCompressionLevels(1e-3, 1.0, 0).empty());
+}
+
+TEST(ScenarioConfigFile, MinimalFileTakesTheDefaults) {
+  Diagnostics diagnostics(kFixtures + "minimal.yaml");
+  const std::optional<ScenarioConfig> config =
+      loadScenarioConfig(kFixtures + "minimal.yaml", diagnostics);
+  ASSERT_TRUE(config.has_value()) << diagnostics.format();
+  EXPECT_EQ(config->sourceFile, kFixtures + "minimal.yaml");
+  EXPECT_EQ(config->name, "minimal");  // the file's stem
+  EXPECT_EQ(config->platelets.count, 50);
+
+  ScenarioConfig expected;
+  expected.name = "minimal";
+  expected.platelets.count = 50;
+  expected.medium = physics::MediumParams::paperTable1(0.16);
+  expectSame(*config, expected);
+
+  // The documented values, in internal units (nm, ns, ag, pN, MPa).
+  EXPECT_EQ(config->platelets.templates, "paper");
+  EXPECT_DOUBLE_EQ(config->platelets.area, 0.64e6);
+  EXPECT_EQ(config->platelets.thickness, 40.0);
+  EXPECT_DOUBLE_EQ(config->platelets.buoyantDensity, 1650e-6);
+  EXPECT_DOUBLE_EQ(config->platelets.inertialDensity, 1650e-6);
+  EXPECT_EQ(config->box.initialVoidRatio, 21.0);
+  EXPECT_EQ(config->box.lateralSize, 0.0);
+  EXPECT_EQ(config->box.seed, 1u);
+  EXPECT_EQ(config->box.minInitialGap, 20.0);
+  EXPECT_EQ(config->box.wallFriction, 0.0);
+  EXPECT_EQ(config->integrator.mode, IntegratorMode::QuasiStatic);
+  EXPECT_EQ(config->integrator.localDamping, 0.7);
+  EXPECT_EQ(config->integrator.timeStep, 0.0);
+  EXPECT_DOUBLE_EQ(config->integrator.gravity, 9.81e-9);
+  EXPECT_EQ(config->compression.control, CompressionControl::Stress);
+  EXPECT_EQ(config->compression.levels, defaultCompressionLevels());
+  EXPECT_TRUE(config->compression.enabled);
+  EXPECT_EQ(config->compression.finalStress, 0.0);
+  EXPECT_TRUE(config->output.states);
+  EXPECT_TRUE(config->output.paraview);
+  EXPECT_EQ(config->output.logInterval, 10.0);
+}
+
+TEST_F(ScenarioFile, EmptyFileIsThePaperScenario) {
+  const std::optional<ScenarioConfig> config = load("# nothing\n");
+  ASSERT_TRUE(config.has_value()) << errors;
+  ScenarioConfig expected;
+  expected.name = "s";
+  expected.medium = physics::MediumParams::paperTable1(0.16);
+  expectSame(*config, expected);
+  EXPECT_EQ(config->platelets.count, 500);
+}
+
+TEST(ScenarioConfigFile, EverySectionInInternalUnits) {
+  Diagnostics diagnostics(kFixtures + "full.yaml");
+  const std::optional<ScenarioConfig> config =
+      loadScenarioConfig(kFixtures + "full.yaml", diagnostics);
+  ASSERT_TRUE(config.has_value()) << diagnostics.format();
+  const ScenarioConfig& c = *config;
+  EXPECT_EQ(c.name, "full_test");
+
+  EXPECT_EQ(c.platelets.count, 120);
+  EXPECT_EQ(c.platelets.templates, "paper");
+  EXPECT_DOUBLE_EQ(c.platelets.area, 0.5e6);  // um^2 -> nm^2
+  EXPECT_DOUBLE_EQ(c.platelets.thickness, 50.0);
+  EXPECT_DOUBLE_EQ(c.platelets.buoyantDensity, 1650e-6);  // ag/nm^3
+  EXPECT_DOUBLE_EQ(c.platelets.inertialDensity, 2650e-6);
+
+  EXPECT_EQ(c.box.initialVoidRatio, 15.5);
+  EXPECT_DOUBLE_EQ(c.box.lateralSize, 2400.0);
+  EXPECT_EQ(c.box.seed, 42u);
+  EXPECT_EQ(c.box.minInitialGap, 10.0);
+  EXPECT_EQ(c.box.wallFriction, 0.1);
+
+  EXPECT_DOUBLE_EQ(c.medium.ionDensity, units::ionDensityFromMolPerLitre(0.01));
+  EXPECT_DOUBLE_EQ(c.medium.surfacePotential, 0.05);
+  EXPECT_EQ(c.medium.temperature, 293.0);  // the rest of the section: defaults
+  EXPECT_EQ(c.interaction.integration, physics::Integration::Bands);
+  EXPECT_DOUBLE_EQ(c.interaction.normalStiffness, 6e4);  // pN/nm
+  EXPECT_EQ(c.interaction.cutoff, 10.0);
+
+  EXPECT_EQ(c.integrator.mode, IntegratorMode::Dynamic);
+  EXPECT_EQ(c.integrator.localDamping, 0.0);
+  EXPECT_DOUBLE_EQ(c.integrator.timeStep, 5000.0);  // ns
+  EXPECT_EQ(c.integrator.skin, 15.0);
+  EXPECT_DOUBLE_EQ(c.integrator.freeStep, 2.0);  // bare metres -> nm
+  EXPECT_EQ(c.integrator.nearStepFraction, 0.25);
+  EXPECT_EQ(c.integrator.gravity, 0.0);
+  EXPECT_EQ(c.integrator.stiffnessSafety, 2.0);
+
+  EXPECT_EQ(c.sedimentation.meanForceRatio, 1e-5);
+  EXPECT_EQ(c.sedimentation.maxForceRatio, 1e-3);
+  EXPECT_DOUBLE_EQ(c.sedimentation.restStep, 1e-3);  // 1 pm in nm
+  EXPECT_EQ(c.sedimentation.maxSteps, 1000000);
+  EXPECT_EQ(c.sedimentation.checkEvery, 10);
+  EXPECT_EQ(c.sedimentation.recordEvery, 500);
+
+  EXPECT_EQ(c.compression.control, CompressionControl::Strain);
+  ASSERT_EQ(c.compression.levels.size(), 3u);
+  EXPECT_DOUBLE_EQ(c.compression.levels[0], 0.01);  // MPa
+  EXPECT_DOUBLE_EQ(c.compression.levels[1], 0.1);
+  EXPECT_EQ(c.compression.levels[2], 1.0);
+  EXPECT_EQ(c.compression.stressTolerance, 0.01);
+  EXPECT_EQ(c.compression.servoGain, 0.25);
+  EXPECT_EQ(c.compression.maxStepsPerLevel, 5000);
+  EXPECT_EQ(c.compression.strainPerStep, 1e-5);
+  EXPECT_EQ(c.compression.finalStrain, 0.3);
+  EXPECT_EQ(c.compression.recordStrain, 0.02);
+  EXPECT_EQ(c.compression.finalStress, 5.0);
+  EXPECT_TRUE(c.compression.enabled);
+
+  EXPECT_FALSE(c.output.states);
+  EXPECT_FALSE(c.output.paraview);
+  EXPECT_EQ(c.output.logInterval, 120.0);  // wall-clock seconds
+}
+
+TEST(ScenarioConfigFile, EveryErrorWithPositionPathAndSuggestion) {
+  Diagnostics diagnostics("errors.yaml");
+  const std::optional<ScenarioConfig> config =
+      loadScenarioConfig(kFixtures + "errors.yaml", diagnostics);
+  EXPECT_FALSE(config.has_value());
+  EXPECT_EQ(
+      diagnostics.format(),
+      "errors.yaml:30:1: sedimentaton: unknown key 'sedimentaton' (did you mean "
+      "'sedimentation'?)\n"
+      "errors.yaml:2:3: scenario.nam: unknown key 'nam' (did you mean 'name'?)\n"
+      "errors.yaml:7:3: platelets.thicknes: unknown key 'thicknes' (did you mean 'thickness'?)\n"
+      "errors.yaml:4:10: platelets.count: must be between 1 and 1000000, got \"0\" (expected an "
+      "integer, e.g. \"500\")\n"
+      "errors.yaml:5:14: platelets.templates: unknown value \"papr\" (did you mean \"paper\"?) "
+      "(expected one of paper)\n"
+      "errors.yaml:6:13: platelets.area_um2: expected a bare number, got \"0.64 um^2\"\n"
+      "errors.yaml:8:20: platelets.buoyant_density: must be > 0, got \"-1650 kg/m^3\" (expected "
+      "a density, e.g. \"2650 kg/m^3\")\n"
+      "errors.yaml:10:23: box.initial_void_ratio: must be > 0, got \"0\" (expected a number, "
+      "e.g. \"0.5\")\n"
+      "errors.yaml:11:17: box.lateral_size: not a number: \"automatic\" (expected a length, "
+      "e.g. \"40 nm\")\n"
+      "errors.yaml:12:9: box.seed: must be >= 0, got \"-1\" (expected an integer, e.g. \"1\")\n"
+      "errors.yaml:14:9: integrator.mode: unknown value \"quasistatic\" (did you mean "
+      "\"quasi_static\"?) (expected one of quasi_static, dynamic)\n"
+      "errors.yaml:15:18: integrator.local_damping: must be in [0, 1), got \"1\" (expected a "
+      "number, e.g. \"0.5\")\n"
+      "errors.yaml:16:14: integrator.time_step: must be > 0 or auto, got \"0 s\" (expected a "
+      "time, e.g. \"1 ns\", or auto)\n"
+      "errors.yaml:17:9: integrator.skin: must be > 0, got \"0 nm\" (expected a length, e.g. "
+      "\"40 nm\")\n"
+      "errors.yaml:18:14: integrator.free_step: must be > 0, got \"-5 nm\" (expected a length, "
+      "e.g. \"40 nm\")\n"
+      "errors.yaml:19:23: integrator.near_step_fraction: must be in (0, 1], got \"1.5\" "
+      "(expected a number, e.g. \"0.5\")\n"
+      "errors.yaml:21:21: sedimentation.mean_force_ratio: must be > 0, got \"0\" (expected a "
+      "number, e.g. \"0.5\")\n"
+      "errors.yaml:22:16: sedimentation.check_every: must be an integer, got \"2.5\" (expected "
+      "an integer, e.g. \"8\")\n"
+      "errors.yaml:24:12: compression.control: unknown value \"stres\" (did you mean "
+      "\"stress\"?) (expected one of stress, strain)\n"
+      "errors.yaml:25:19: compression.levels[1]: must be greater than the previous level "
+      "\"1 MPa\", got \"100 kPa\" (expected strictly increasing levels)\n"
+      "errors.yaml:25:28: compression.levels[2]: must be > 0, got \"0 kPa\" (expected a "
+      "pressure, e.g. \"10 MPa\")\n"
+      "errors.yaml:29:3: output.paraviw: unknown key 'paraviw' (did you mean 'paraview'?)\n"
+      "errors.yaml:27:11: output.states: must be true or false, got \"yes\" (expected true or "
+      "false)\n");
+}
+
+TEST_F(ScenarioFile, LevelsAsARange) {
+  std::optional<ScenarioConfig> config =
+      load("compression:\n  levels: {from: 10 kPa, to: 1 MPa, per_decade: 2}\n");
+  ASSERT_TRUE(config.has_value()) << errors;
+  const std::vector<double>& levels = config->compression.levels;
+  ASSERT_EQ(levels.size(), 5u);
+  EXPECT_EQ(levels, defaultCompressionLevels(10 * 1e-3, 1.0, 2));
+  EXPECT_DOUBLE_EQ(levels[1], std::pow(10.0, -1.5));
+  EXPECT_EQ(levels[2], 0.1);
+  EXPECT_EQ(levels[4], 1.0);
+
+  // Omitted bounds take the defaults.
+  config = load("compression:\n  levels: {per_decade: 1}\n");
+  ASSERT_TRUE(config.has_value()) << errors;
+  EXPECT_EQ(config->compression.levels, (std::vector<double>{1e-3, 1e-2, 0.1, 1.0, 10.0}));
+
+  // Bare numbers are pascals (SI).
+  config = load("compression:\n  levels: [1000, 2e4, 3 MPa]\n");
+  ASSERT_TRUE(config.has_value()) << errors;
+  EXPECT_EQ(config->compression.levels, (std::vector<double>{1000 * 1e-6, 2e4 * 1e-6, 3.0}));
+}
+
+TEST_F(ScenarioFile, BadLevels) {
+  EXPECT_FALSE(load("compression:\n  levels: {from: 1 MPa, to: 1 MPa}\n"));
+  EXPECT_EQ(errors,
+            "s.yaml:2:29: compression.levels.to: must be greater than from, got from = 1 MPa, "
+            "to = 1 MPa (expected a list of increasing pressures, e.g. [10 kPa, 100 kPa, "
+            "1 MPa], or {from: 1 kPa, to: 10 MPa, per_decade: 4})\n");
+  EXPECT_FALSE(load("compression:\n  levels: {from: 0 kPa, per_decade: 0, step: 2}\n"));
+  EXPECT_EQ(errors,
+            "s.yaml:2:40: compression.levels.step: unknown key 'step' (expected one of from, to, "
+            "per_decade)\n"
+            "s.yaml:2:18: compression.levels.from: must be > 0, got \"0 kPa\" (expected a "
+            "pressure, e.g. \"10 MPa\")\n"
+            "s.yaml:2:37: compression.levels.per_decade: must be between 1 and 1000, got \"0\" "
+            "(expected an integer, e.g. \"4\")\n");
+  EXPECT_FALSE(load("compression:\n  levels: []\n"));
+  EXPECT_EQ(errors,
+            "s.yaml:2:11: compression.levels: must not be empty, got a list (expected a list of "
+            "increasing pressures, e.g. [10 kPa, 100 kPa, 1 MPa], or {from: 1 kPa, to: 10 MPa, "
+            "per_decade: 4})\n");
+  EXPECT_FALSE(load("compression:\n  levels: 1 MPa\n"));
+  EXPECT_EQ(errors,
+            "s.yaml:2:11: compression.levels: must be a list of pressures or a map, got "
+            "\"1 MPa\" (expected a list of increasing pressures, e.g. [10 kPa, 100 kPa, 1 MPa], "
+            "or {from: 1 kPa, to: 10 MPa, per_decade: 4})\n");
+  EXPECT_FALSE(load("compression:\n  levels: [10 kPa, 3 K]\n"));
+  EXPECT_EQ(errors,
+            "s.yaml:2:20: compression.levels[1]: \"3 K\" is a temperature, expected a pressure, "
+            "e.g. \"10 MPa\"\n");
+  EXPECT_FALSE(load("compression:\n  levels: {from: 1 Pa, to: 100 GPa, per_decade: 1000}\n"));
+  EXPECT_EQ(errors,
+            "s.yaml:2:11: compression.levels: gives more than 10000 levels (expected fewer "
+            "levels per decade or a narrower range)\n");
+}
+
+TEST_F(ScenarioFile, CompressionCanBeSkipped) {
+  std::optional<ScenarioConfig> config = load("compression: none\n");
+  ASSERT_TRUE(config.has_value()) << errors;
+  EXPECT_FALSE(config->compression.enabled);
+  config = load("compression: {enabled: false, control: strain}\n");
+  ASSERT_TRUE(config.has_value()) << errors;
+  EXPECT_FALSE(config->compression.enabled);
+  EXPECT_EQ(config->compression.control, CompressionControl::Strain);
+  EXPECT_FALSE(load("compression: off\n"));
+  EXPECT_EQ(errors,
+            "s.yaml:1:14: compression: must be a map of keys or none, got \"off\" (expected "
+            "none, or keys enabled, control, levels, ...)\n");
+}
+
+TEST_F(ScenarioFile, AutoAndNoneKeywords) {
+  std::optional<ScenarioConfig> config = load(
+      "box: {lateral_size: auto}\n"
+      "integrator: {time_step: auto}\n"
+      "compression: {final_stress: none}\n");
+  ASSERT_TRUE(config.has_value()) << errors;
+  EXPECT_EQ(config->box.lateralSize, 0.0);
+  EXPECT_EQ(config->integrator.timeStep, 0.0);
+  EXPECT_EQ(config->compression.finalStress, 0.0);
+}
+
+TEST_F(ScenarioFile, MoreRangeErrors) {
+  EXPECT_FALSE(
+      load("scenario: {name: ''}\n"                                                   // 1
+           "platelets: {count: 2000000, area_um2: 0, thickness: 0}\n"                 // 2
+           "box: {min_initial_gap: -1 nm, wall_friction: -0.5}\n"                     // 3
+           "integrator: {gravity: -9.81 m/s^2, stiffness_safety: 0}\n"                // 4
+           "sedimentation: {max_steps: 0, record_every: 0, rest_step: 0 nm}\n"        // 5
+           "compression: {servo_gain: 1.5, final_strain: 1, final_stress: -1 kPa}\n"  // 6
+           "output: {log_interval: 0 s}\n"                                            // 7
+           "medium: {valence: 0}\n"));                                                // 8
+  EXPECT_EQ(
+      errors,
+      "s.yaml:1:18: scenario.name: must be a non-empty name, got \"\" (expected a name, e.g. "
+      "quickstart)\n"
+      "s.yaml:2:20: platelets.count: must be between 1 and 1000000, got \"2000000\" (expected "
+      "an integer, e.g. \"500\")\n"
+      "s.yaml:2:39: platelets.area_um2: must be > 0, got \"0\" (expected a number, e.g. "
+      "\"0.5\")\n"
+      "s.yaml:2:53: platelets.thickness: must be > 0, got \"0\" (expected a length, e.g. "
+      "\"40 nm\")\n"
+      "s.yaml:3:24: box.min_initial_gap: must be >= 0, got \"-1 nm\" (expected a length, e.g. "
+      "\"40 nm\")\n"
+      "s.yaml:3:46: box.wall_friction: must be >= 0, got \"-0.5\" (expected a number, e.g. "
+      "\"0.5\")\n"
+      "s.yaml:8:19: medium.valence: must be > 0, got \"0\" (expected a number, e.g. \"0.5\")\n"
+      "s.yaml:4:23: integrator.gravity: must be >= 0, got \"-9.81 m/s^2\" (expected an "
+      "acceleration, e.g. \"9.81 m/s^2\")\n"
+      "s.yaml:4:54: integrator.stiffness_safety: must be > 0, got \"0\" (expected a number, "
+      "e.g. \"0.5\")\n"
+      "s.yaml:5:59: sedimentation.rest_step: must be > 0, got \"0 nm\" (expected a length, "
+      "e.g. \"40 nm\")\n"
+      "s.yaml:5:28: sedimentation.max_steps: must be >= 1, got \"0\" (expected an integer, "
+      "e.g. \"400000\")\n"
+      "s.yaml:5:45: sedimentation.record_every: must be between 1 and 2147483647, got \"0\" "
+      "(expected an integer, e.g. \"2000\")\n"
+      "s.yaml:6:27: compression.servo_gain: must be in (0, 1], got \"1.5\" (expected a "
+      "number, e.g. \"0.5\")\n"
+      "s.yaml:6:46: compression.final_strain: must be in (0, 1), got \"1\" (expected a number, "
+      "e.g. \"0.5\")\n"
+      "s.yaml:6:63: compression.final_stress: must be >= 0 (0 or none: no stress limit), got "
+      "\"-1 kPa\" (expected a pressure, e.g. \"10 MPa\")\n"
+      "s.yaml:7:24: output.log_interval: must be > 0, got \"0 s\" (expected a time, e.g. "
+      "\"1 ns\")\n");
+}
+
+TEST_F(ScenarioFile, FileThatIsNotAScenario) {
+  EXPECT_FALSE(load("[1, 2]\n"));
+  EXPECT_EQ(errors,
+            "s.yaml:1:1: the file must be a map with keys scenario, platelets, box, medium, "
+            "interaction, integrator, sedimentation, compression, output, got a list (expected "
+            "a scenario file (docs/input-reference.md))\n");
+  EXPECT_FALSE(load("platelets: {count: 5\n"));
+  EXPECT_NE(errors.find("s.yaml:2:1: YAML syntax error"), std::string::npos) << errors;
+  EXPECT_FALSE(load("platelets: 5\nbox: [1]\npltelets: {}\n"));
+  EXPECT_EQ(errors,
+            "s.yaml:3:1: pltelets: unknown key 'pltelets' (did you mean 'platelets'?)\n"
+            "s.yaml:1:12: platelets: must be a map of keys, got \"5\" (expected keys count, "
+            "templates, area_um2, thickness, buoyant_density, inertial_density)\n"
+            "s.yaml:2:6: box: must be a map of keys, got a list (expected keys "
+            "initial_void_ratio, lateral_size, seed, min_initial_gap, wall_friction)\n");
+}
+
+TEST(ScenarioDescription, DefaultsWithUnits) {
+  ScenarioConfig config;
+  config.name = "quickstart";
+  config.medium = physics::MediumParams::paperTable1(0.16);
+  const YAML::Node d = describeScenario(config);
+  EXPECT_EQ(d["scenario"]["name"].Scalar(), "quickstart");
+  EXPECT_EQ(d["platelets"]["count"].Scalar(), "500");
+  EXPECT_EQ(d["platelets"]["templates"].Scalar(), "paper");
+  EXPECT_EQ(d["platelets"]["area_um2"].Scalar(), "0.64");
+  EXPECT_EQ(d["platelets"]["thickness"].Scalar(), "40 nm");
+  EXPECT_EQ(d["platelets"]["buoyant_density"].Scalar(), "1650 kg/m^3");
+  EXPECT_EQ(d["platelets"]["inertial_density"].Scalar(), "1650 kg/m^3");
+  EXPECT_EQ(d["box"]["initial_void_ratio"].Scalar(), "21");
+  EXPECT_EQ(d["box"]["lateral_size"].Scalar(), "auto");
+  EXPECT_EQ(d["box"]["seed"].Scalar(), "1");
+  EXPECT_EQ(d["box"]["min_initial_gap"].Scalar(), "20 nm");
+  EXPECT_EQ(d["medium"]["concentration"].Scalar(), "0.16 mol/L");
+  EXPECT_EQ(d["interaction"]["cutoff"].Scalar(), "10 nm");
+  EXPECT_EQ(d["integrator"]["mode"].Scalar(), "quasi_static");
+  EXPECT_EQ(d["integrator"]["time_step"].Scalar(), "auto");
+  EXPECT_EQ(d["integrator"]["gravity"].Scalar(), "9.81 m/s^2");
+  EXPECT_EQ(d["integrator"]["skin"].Scalar(), "20 nm");
+  EXPECT_EQ(d["sedimentation"]["rest_step"].Scalar(), "1e-04 nm");
+  EXPECT_EQ(d["sedimentation"]["max_steps"].Scalar(), "400000");
+  EXPECT_EQ(d["compression"]["control"].Scalar(), "stress");
+  EXPECT_EQ(d["compression"]["enabled"].Scalar(), "true");
+  EXPECT_EQ(d["compression"]["final_stress"].Scalar(), "none");
+  const YAML::Node levels = d["compression"]["levels"];
+  ASSERT_TRUE(levels.IsSequence());
+  ASSERT_EQ(levels.size(), 17u);
+  EXPECT_EQ(levels[0].Scalar(), "1 kPa");
+  EXPECT_EQ(levels[4].Scalar(), "10 kPa");
+  EXPECT_EQ(levels[8].Scalar(), "100 kPa");
+  EXPECT_EQ(levels[16].Scalar(), "10000 kPa");
+  EXPECT_EQ(d["output"]["states"].Scalar(), "true");
+  EXPECT_EQ(d["output"]["log_interval"].Scalar(), "10 s");
+}
+
+TEST(ScenarioDescription, ReadableUnits) {
+  ScenarioConfig config;
+  config.box.lateralSize = 2400.0;
+  config.integrator.timeStep = 5000.0;
+  config.compression.finalStress = 0.5;
+  config.output.logInterval = 120.0;
+  const YAML::Node d = describeScenario(config);
+  EXPECT_EQ(d["box"]["lateral_size"].Scalar(), "2.4 um");
+  EXPECT_EQ(d["integrator"]["time_step"].Scalar(), "5 us");
+  EXPECT_EQ(d["compression"]["final_stress"].Scalar(), "500 kPa");
+  EXPECT_EQ(d["output"]["log_interval"].Scalar(), "2 min");
+}
+
+TEST_F(ScenarioFile, DescriptionReadsBackToTheDefaults) {
+  ScenarioConfig config;
+  config.name = "defaults";
+  config.medium = physics::MediumParams::paperTable1(0.16);
+  expectSame(roundTrip(config), config);
+}
+
+TEST_F(ScenarioFile, DescriptionOfAFullFileReadsBack) {
+  Diagnostics diagnostics(kFixtures + "full.yaml");
+  const std::optional<ScenarioConfig> config =
+      loadScenarioConfig(kFixtures + "full.yaml", diagnostics);
+  ASSERT_TRUE(config.has_value()) << diagnostics.format();
+  expectSame(roundTrip(*config), *config);
+}
+
+TEST_F(ScenarioFile, DescriptionReadsBackBitwiseForAwkwardValues) {
+  ScenarioConfig config;
+  config.name = "awkward name: 1";
+  config.platelets.count = 7;
+  config.platelets.area = 1.0 / 3.0 * 1e6;
+  config.platelets.thickness = 1.0 / 7.0;
+  config.platelets.buoyantDensity = 1.234567e-3;
+  config.platelets.inertialDensity = 2.0 / 3.0 * 1e-3;
+  config.box.initialVoidRatio = 21.0 / 11.0;
+  config.box.lateralSize = 1234.5678;
+  config.box.seed = 123456789012345ULL;
+  config.box.minInitialGap = 0.0;
+  config.box.wallFriction = 0.123;
+  config.medium.temperature = 287.31;
+  config.interaction.cutoff = 1.0 / 3.0;
+  config.integrator.mode = IntegratorMode::Dynamic;
+  config.integrator.localDamping = 0.0;
+  config.integrator.timeStep = 1.0 / 3.0;
+  config.integrator.skin = 17.25;
+  config.integrator.freeStep = 2.0 / 3.0;
+  config.integrator.nearStepFraction = 1.0;
+  config.integrator.gravity = 9.80665e-9;
+  config.integrator.stiffnessSafety = 1.5;
+  config.sedimentation.meanForceRatio = 3e-7;
+  config.sedimentation.maxForceRatio = 1.0 / 3.0;
+  config.sedimentation.restStep = 1e-5;
+  config.sedimentation.maxSteps = 1234567890123;
+  config.sedimentation.checkEvery = 1;
+  config.sedimentation.recordEvery = 7;
+  config.compression.control = CompressionControl::Strain;
+  config.compression.levels = defaultCompressionLevels(1.0 / 3.0 * 1e-3, 7.0, 7);
+  config.compression.stressTolerance = 0.001;
+  config.compression.servoGain = 1.0;
+  config.compression.maxStepsPerLevel = 1;
+  config.compression.strainPerStep = 1.0 / 3.0 * 1e-6;
+  config.compression.finalStrain = 0.45;
+  config.compression.recordStrain = 0.005;
+  config.compression.finalStress = 1.0 / 3.0;
+  config.compression.enabled = false;
+  config.output.states = false;
+  config.output.paraview = true;
+  config.output.logInterval = 0.25;
+  expectSame(roundTrip(config), config);
+}
+
+}  // namespace
+}  // namespace claydem::engine
