@@ -328,8 +328,12 @@ void Simulation::integrateBodies(double topWallStep) {
       const double vOld2 = tmpl.mass * v.squaredNorm() + omega.dot(angularMomentum_[i]);
       v += force / tmpl.mass * dt;
       angularMomentum_[i] += torque * dt;
+      // omega from L at the half-step orientation: second-order accurate for a tumbling
+      // body (the start-of-step orientation drifts the energy to first order).
       const Mat3 rot = q.toRotationMatrix();
-      omega = rot * tmpl.inverseInertia * rot.transpose() * angularMomentum_[i];
+      const Vec3 start = rot * tmpl.inverseInertia * rot.transpose() * angularMomentum_[i];
+      const Mat3 half = rotated(q, 0.5 * dt * start).toRotationMatrix();
+      omega = half * tmpl.inverseInertia * half.transpose() * angularMomentum_[i];
       step = v * dt;
       turn = omega * dt;
       const double vNew2 = tmpl.mass * v.squaredNorm() + omega.dot(angularMomentum_[i]);
@@ -377,7 +381,8 @@ void Simulation::integrateBodies(double topWallStep) {
           // The largest approach of any vertex: -n . (v + omega x (x_k - c)) dt.
           const Vec3 inward = wallPlane(w).normal;
           double approach = 0;
-          for (const Vec3& x : world) approach = std::max(approach, -inward.dot(v + omega.cross(x - c)));
+          for (const Vec3& x : world)
+            approach = std::max(approach, -inward.dot(v + omega.cross(x - c)));
           approach *= dt;
           if (approach > allowed) {
             v *= allowed / approach;

@@ -12,7 +12,8 @@ HEADER = """# Performance
 
 Written by `tools/bench/run-benchmarks.sh` from the Google Benchmark executables in
 `tools/bench/`. Times are medians over repetitions, single core (`taskset -c 0`,
-`OMP_NUM_THREADS=1`). Machines are shared and noisy: compare medians and ratios, not single runs.
+`OMP_NUM_THREADS=1`), except the engine step, which sets its own thread count and is not
+pinned. Machines are shared and noisy: compare medians and ratios, not single runs.
 
 """
 
@@ -74,30 +75,125 @@ def instruction_table(folder):
     return rows
 
 
+ENGINE_PREFIX = "BM_EngineStep"
+ENGINE_TARGET_MS = 3.0  # issue 3: one step of the settled 500-platelet assembly, 2 threads
+
+
+def load_benchmarks(path):
+    """The medians of a Google Benchmark JSON file (the plain runs if it has no aggregates),
+    and its context; ([], {}) for a file that cannot be read."""
+    try:
+        with open(path) as f:
+            data = json.load(f)
+    except (OSError, ValueError) as err:
+        sys.stderr.write(f"performance_report: skipping {path}: {err}\n")
+        return [], {}
+    benchmarks = [b for b in data.get("benchmarks", []) or [] if not b.get("error_occurred")]
+    medians = [b for b in benchmarks if b.get("aggregate_name") == "median"]
+    if not medians:
+        medians = [b for b in benchmarks if b.get("run_type", "iteration") == "iteration"]
+    return medians, data.get("context", {}) or {}
+
+
+def run_name(b):
+    return b.get("run_name", b.get("name", "?"))
+
+
+def engine_section(rows):
+    """Markdown for the bench_engine medians: one row per (N, threads), then the speed-up,
+    the linearity ratio and the target; [] without engine rows."""
+    cases = {}
+    for b in rows:
+        n = int(round(b.get("platelets", 0)))
+        threads = int(round(b.get("threads", 0)))
+        if n > 0 and threads > 0 and "real_time" in b:
+            cases[(n, threads)] = b
+    if not cases:
+        return []
+    scale = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}
+
+    def ms(b):
+        return b["real_time"] * scale.get(b.get("time_unit", "ns"), 1e-6)
+
+    out = ["## Engine step (settled assemblies)\n"]
+    out.append("`bench_engine`: `Simulation::step` on a settled state file (quasi-static, "
+               "paper Table 1 at 0.16 mol/L), tiled laterally 1x1, 2x2 and 4x4 for larger N; "
+               "30 warm-up steps first. Not pinned: the thread count is set per case "
+               "(`omp_set_num_threads`)"
+               + (f", `OMP_WAIT_POLICY={os.environ['CLAYDEM_ENGINE_WAIT_POLICY']}`"
+                  if os.environ.get("CLAYDEM_ENGINE_WAIT_POLICY") else "")
+               + ". *ms/step* is the median over repetitions of the mean step; *median step* "
+               "is the median single step of a run (robust against other load and without "
+               "the occasional pair-list rebuild).\n")
+    out.append("| N | threads | median ms/step | median step [ms] | µs per interacting pair "
+               "| ns per platelet | interacting pairs | evaluated pairs | candidate pairs "
+               "| rebuild fraction |")
+    out.append("|---|---|---|---|---|---|---|---|---|---|")
+    for (n, threads) in sorted(cases):
+        b = cases[(n, threads)]
+        out.append(f"| {n} | {threads} | {ms(b):.3g} | {b.get('median_step_ms', float('nan')):.3g} "
+                   f"| {b.get('us_per_interacting_pair', float('nan')):.3g} "
+                   f"| {b.get('ns_per_platelet', float('nan')):,.0f} "
+                   f"| {b.get('interacting_pairs', 0):,.0f} | {b.get('evaluated_pairs', 0):,.0f} "
+                   f"| {b.get('candidate_pairs', 0):,.0f} | {b.get('rebuild_fraction', 0):.3f} |")
+    out.append("")
+    sizes = sorted({n for n, _ in cases})
+    speedups = [f"N = {n}: {ms(cases[(n, 1)]) / ms(cases[(n, 2)]):.2f}x" for n in sizes
+                if (n, 1) in cases and (n, 2) in cases]
+    if speedups:
+        out.append("- 2-thread speed-up (1-thread / 2-thread ms/step): " + ", ".join(speedups) + ".")
+    if len(sizes) > 1:
+        small, large = sizes[0], sizes[-1]
+        ratios = []
+        for threads in sorted({t for _, t in cases}):
+            if (small, threads) in cases and (large, threads) in cases:
+                per_small = ms(cases[(small, threads)]) / small
+                per_large = ms(cases[(large, threads)]) / large
+                ratios.append(f"{per_large / per_small:.2f} on {threads} "
+                              f"thread{'s' if threads > 1 else ''}")
+        if ratios:
+            out.append(f"- Linearity: cost per platelet per step at N = {large} over N = {small}: "
+                       + ", ".join(ratios) + " (1.00 is linear).")
+    small = sizes[0]
+    if (small, 2) in cases:
+        t = ms(cases[(small, 2)])
+        verdict = "meets" if t <= ENGINE_TARGET_MS else "misses"
+        note = "" if small == 500 else (f" (this run's base state has {small} platelets, not 500: "
+                                        "indicative only)")
+        out.append(f"- Target: one step of the settled {small}-platelet assembly on 2 threads, "
+                   f"median {t:.3g} ms against at most {ENGINE_TARGET_MS:g} ms: {verdict} it"
+                   f"{note}.")
+    out.append("")
+    return out
+
+
 def main(folder):
     paths = sorted(glob.glob(os.path.join(folder, "*.json")))
     rows = []
+    engine_rows = []
     context = None
     for path in paths:
-        with open(path) as f:
-            data = json.load(f)
-        context = context or data.get("context", {})
-        for b in data["benchmarks"]:
-            if b.get("aggregate_name") != "median":
-                continue
-            rows.append((b["run_name"], b.get("label", ""), b["real_time"], b["time_unit"],
-                         b.get("cpu_time")))
+        benchmarks, ctx = load_benchmarks(path)
+        context = context or ctx
+        for b in benchmarks:
+            if run_name(b).startswith(ENGINE_PREFIX):
+                engine_rows.append(b)
+            elif "real_time" in b:
+                rows.append((run_name(b), b.get("label", ""), b["real_time"],
+                             b.get("time_unit", "ns"), b.get("cpu_time")))
     cores = context.get("num_cpus", "?") if context else "?"
     mhz = context.get("mhz_per_cpu", "?") if context else "?"
     out = [HEADER]
     out.append(f"Machine: {cpu_model()}, {cores} cores at {mhz} MHz, "
                f"{platform.system()} {platform.release()}; measured {date.today().isoformat()}.\n")
-    out.append("## Times (Google Benchmark medians)\n")
-    out.append("| benchmark | case | median time | unit |")
-    out.append("|---|---|---|---|")
-    for name, label, t, unit, _ in rows:
-        out.append(f"| `{name}` | {label} | {t:.3g} | {unit} |")
-    out.append("")
+    if rows:
+        out.append("## Times (Google Benchmark medians)\n")
+        out.append("| benchmark | case | median time | unit |")
+        out.append("|---|---|---|---|")
+        for name, label, t, unit, _ in rows:
+            out.append(f"| `{name}` | {label} | {t:.3g} | {unit} |")
+        out.append("")
+    out.extend(engine_section(engine_rows))
     table = instruction_table(folder)
     if table:
         out.append("## Instructions per pair evaluation (callgrind, repeatable)\n")
@@ -118,4 +214,6 @@ def main(folder):
 
 
 if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit("usage: performance_report.py RESULTS_DIR")
     main(sys.argv[1])

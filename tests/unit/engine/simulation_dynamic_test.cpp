@@ -311,10 +311,7 @@ EnergyRun energyRun(const std::vector<geometry::Prism>& prisms, const Cloud& clo
 // |E - E0| / E0 = 2.9e-4, 1.0e-4, 2.7e-5 at dt = 0.2, 0.1, 0.05 ns: second order, the
 // leapfrog's bounded error during the collisions (once they are over, the error left is
 // smaller still). The contact period of an edge-on-face hit is ~10 ns, so even
-// dt = 0.2 ns resolves it by ~50 steps (a collision lasts ~25 steps). The orientation update (q <-
-// exp(omega dt) q with omega from the start-of-step orientation) is only first order for a free
-// tumbling body (see FreeRotationEnergyDriftShrinksWithTheStep), but at these spins its drift is
-// below 1e-6 and invisible here.
+// dt = 0.2 ns resolves it by ~50 steps (a collision lasts ~25 steps).
 TEST(SimulationDynamic, ConservesEnergyToAToleranceThatShrinksWithTheStep) {
   const std::vector<geometry::Prism> prisms = geometry::paperTemplates();
   const Cloud cloud = makeCloud(prisms, kSeed);
@@ -344,13 +341,10 @@ TEST(SimulationDynamic, ConservesEnergyToAToleranceThatShrinksWithTheStep) {
 }
 
 // One free platelet tumbling fast (an elongated template, |omega| = 0.022 rad/ns, no
-// neighbours): L is exact, but the kinetic energy drifts, first order in the step. Measured
-// over 200 ns: 2.3e-3, 1.1e-3, 5.7e-4 at dt = 0.4, 0.2, 0.1 ns, always upwards (the
-// platelet drifts towards tumbling about an in-plane axis). The cause is the orientation
-// update, q <- exp(omega dt) q with omega = R_n I^-1 R_n^T L^(n+1/2) from the start-of-step
-// orientation R_n (explicit Lie-Euler); evaluating omega at the half-step orientation
-// exp(omega dt / 2) q instead makes the drift ~1e-7 and second order (measured with a
-// stand-alone copy of the update).
+// neighbours): L is exact and the kinetic energy is conserved to second order in the step,
+// because omega is evaluated at the half-step orientation exp(omega dt / 2) q. Measured over
+// 200 ns: 7.9e-7, 1.9e-7, 4.8e-8 at dt = 0.4, 0.2, 0.1 ns. (With omega from the start-of-step
+// orientation, explicit Lie-Euler, the drift was first order: 2.3e-3, 1.1e-3, 5.7e-4.)
 TEST(SimulationDynamic, FreeRotationEnergyDriftShrinksWithTheStep) {
   const std::vector<geometry::Prism> prisms = geometry::paperTemplates();
   Configuration c;
@@ -376,13 +370,13 @@ TEST(SimulationDynamic, FreeRotationEnergyDriftShrinksWithTheStep) {
     std::printf("free rotation: dt %.3g ns: max |K - K0| / K0 = %.3g, |dL| / |L| = %.3g\n", dt,
                 worst, worstL);
     EXPECT_LT(worstL, 1e-12) << dt;
-    // The stated tolerance for this run: 0.012 (dt / ns), first order.
-    EXPECT_LT(worst, 0.012 * dt) << dt;
+    // The stated tolerance for this run: 1e-5 (dt / ns)^2, second order.
+    EXPECT_LT(worst, 1e-5 * dt * dt) << dt;
     drift.push_back(worst);
   }
-  // Each halving of the step cuts the drift by ~2 (first order).
-  EXPECT_LT(drift[1], 0.6 * drift[0]);
-  EXPECT_LT(drift[2], 0.6 * drift[1]);
+  // Each halving of the step cuts the drift by ~4 (second order).
+  EXPECT_LT(drift[1], 0.35 * drift[0]);
+  EXPECT_LT(drift[2], 0.35 * drift[1]);
 }
 
 }  // namespace

@@ -1,0 +1,163 @@
+// Cost of one engine step on settled assemblies (issue 3): time per step and per interacting
+// pair per step, for 500, 2000 and 8000 platelets on 1 and 2 threads; the cost must grow
+// linearly with N. Target: one step of the settled 500-platelet assembly in at most 3 ms on
+// 2 threads. Google Benchmark; never run by ctest.
+//
+// The assembly is a state file (SPEC 12) of a settled paper run: $CLAYDEM_BENCH_STATE, else
+// scenarios/bench/settled-500.csv in the source tree. Larger assemblies tile it laterally,
+// 2x2 and 4x4: copies shifted by the box's lateral size, the box extended to hold them, the
+// template ids kept. Every copy lies inside its own original walls, so copies cannot overlap;
+// across the former inner walls they now interact with each other instead of with a wall.
+//
+// Each tile count's Simulation (paper Table 1 at 0.16 mol/L, quasi-static) is built once and
+// warmed up by kWarmUpSteps steps (pair lists built, GJK caches warm), then shared by the
+// 1- and 2-thread runs and by every repetition: the result of a step does not depend on the
+// thread count (SPEC 10), and a settled assembly barely changes over the steps timed. Each
+// run first takes kRewarmSteps untimed steps at its own thread count (OpenMP's thread team).
+#include <benchmark/benchmark.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "engine/core/simulation.hpp"
+#include "engine/output/state_files.hpp"
+#include "geometry/templates.hpp"
+#include "physics/medium.hpp"
+
+#ifndef CLAYDEM_SOURCE_DIR
+#define CLAYDEM_SOURCE_DIR "."
+#endif
+
+namespace claydem {
+namespace {
+
+constexpr int kWarmUpSteps = 30;
+constexpr int kRewarmSteps = 2;
+
+std::string statePath() {
+  const char* env = std::getenv("CLAYDEM_BENCH_STATE");
+  if (env != nullptr && *env != '\0') return env;
+  return std::string(CLAYDEM_SOURCE_DIR) + "/scenarios/bench/settled-500.csv";
+}
+
+const engine::Configuration& settledState() {
+  static const engine::Configuration config = [] {
+    const std::string path = statePath();
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw std::runtime_error("bench_engine: cannot read " + path);
+    std::ostringstream text;
+    text << in.rdbuf();
+    Result<engine::Configuration> parsed = engine::parseStateCsv(text.str());
+    if (!parsed) throw std::runtime_error("bench_engine: " + path + ": " + parsed.error());
+    return std::move(parsed).value();
+  }();
+  return config;
+}
+
+// tiles x tiles lateral copies of `base`, shifted by the box's lateral size.
+engine::Configuration tiled(const engine::Configuration& base, int tiles) {
+  const Vec3 size = base.box.size();
+  engine::Configuration out;
+  out.box = base.box;
+  out.box.upper.x() = base.box.lower.x() + tiles * size.x();
+  out.box.upper.y() = base.box.lower.y() + tiles * size.y();
+  for (int a = 0; a < tiles; ++a) {
+    for (int b = 0; b < tiles; ++b) {
+      const Vec3 shift(a * size.x(), b * size.y(), 0.0);
+      for (std::size_t i = 0; i < base.size(); ++i) {
+        out.templateIds.push_back(base.templateIds[i]);
+        out.positions.push_back(base.positions[i] + shift);
+        out.orientations.push_back(base.orientations[i]);
+      }
+    }
+  }
+  return out;
+}
+
+engine::Simulation& warmSimulation(int tiles) {
+  static std::map<int, std::unique_ptr<engine::Simulation>> cache;
+  std::unique_ptr<engine::Simulation>& sim = cache[tiles];
+  if (!sim) {
+    engine::SimulationParams params;  // paper Table 1, quasi-static
+    params.medium = physics::MediumParams::paperTable1(0.16);
+    sim = std::make_unique<engine::Simulation>(geometry::paperTemplates(),
+                                               tiled(settledState(), tiles), params);
+    for (int s = 0; s < kWarmUpSteps; ++s) sim->step(0.0);
+  }
+  return *sim;
+}
+
+void BM_EngineStep(benchmark::State& state) {
+  const int tiles = static_cast<int>(state.range(0));
+  const int threads = static_cast<int>(state.range(1));
+  omp_set_num_threads(threads);
+  engine::Simulation* simulation = nullptr;
+  try {
+    simulation = &warmSimulation(tiles);
+  } catch (const std::exception& err) {
+    state.SkipWithError(err.what());
+    return;
+  }
+  engine::Simulation& sim = *simulation;
+  for (int s = 0; s < kRewarmSteps; ++s) sim.step(0.0);
+
+  using Clock = std::chrono::steady_clock;
+  double interacting = 0, evaluated = 0, candidate = 0, contact = 0, rebuilds = 0, moved = 0;
+  std::vector<double> stepSeconds;
+  stepSeconds.reserve(static_cast<std::size_t>(state.max_iterations));
+  const Clock::time_point start = Clock::now();
+  for (auto _ : state) {
+    const Clock::time_point t0 = Clock::now();
+    sim.step(0.0);
+    stepSeconds.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+    const engine::StepStats& st = sim.stats();
+    interacting += st.interactingPairs;
+    evaluated += st.evaluatedPairs;
+    candidate += st.candidatePairs;
+    contact += st.contactPairs;
+    rebuilds += st.rebuilt ? 1 : 0;
+    moved = std::max(moved, st.maxDisplacement);
+  }
+  const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  // The median step: robust against the other processes of a shared machine, and it leaves
+  // out the occasional step that rebuilds the pair lists.
+  const auto middle = stepSeconds.begin() + static_cast<std::ptrdiff_t>(stepSeconds.size() / 2);
+  std::nth_element(stepSeconds.begin(), middle, stepSeconds.end());
+  const double medianStep = stepSeconds.empty() ? 0 : *middle;
+
+  const double steps = static_cast<double>(state.iterations());
+  const double n = static_cast<double>(sim.configuration().size());
+  state.counters["platelets"] = n;
+  state.counters["threads"] = threads;
+  state.counters["interacting_pairs"] = interacting / steps;
+  state.counters["evaluated_pairs"] = evaluated / steps;
+  state.counters["candidate_pairs"] = candidate / steps;
+  state.counters["contact_pairs"] = contact / steps;
+  state.counters["rebuild_fraction"] = rebuilds / steps;
+  state.counters["max_displacement_nm"] = moved;  // largest body displacement in one step
+  state.counters["median_step_ms"] = 1e3 * medianStep;
+  state.counters["us_per_interacting_pair"] = interacting > 0 ? 1e6 * seconds / interacting : 0;
+  state.counters["ns_per_platelet"] = 1e9 * seconds / (steps * n);
+  state.SetLabel(std::to_string(static_cast<int>(n)) + " platelets, " + std::to_string(threads) +
+                 (threads == 1 ? " thread" : " threads"));
+}
+BENCHMARK(BM_EngineStep)
+    ->ArgsProduct({{1, 2, 4}, {1, 2}})
+    ->ArgNames({"tiles", "threads"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(1.0);
+
+}  // namespace
+}  // namespace claydem
+
+BENCHMARK_MAIN();
