@@ -160,13 +160,14 @@ RunOutcome runScenario(const ScenarioConfig& config, const RunOptions& options) 
   settled.converged = outcome.settled;
   settled.wallTime = seconds(start);
   recorder.record(sim, settled);
-  outcome.voidRatioAfterSedimentation = settled.voidRatio;
+  outcome.voidRatioAfterSedimentation = settled.bedVoidRatio;
   {
     std::ostringstream msg;
     msg << "sedimentation " << (outcome.settled ? "at rest" : "stopped at max_steps, NOT at rest")
-        << " after " << sedSteps << " steps (" << sedTime << " s): e = " << settled.voidRatio
-        << ", C_N = " << settled.coordination.cn << ", mean ratio " << settled.meanForceRatio
-        << ", max ratio " << settled.maxForceRatio << ", isolated " << sim.stats().isolatedBodies;
+        << " after " << sedSteps << " steps (" << sedTime
+        << " s): e of the bed = " << settled.bedVoidRatio << ", C_N = " << settled.coordination.cn
+        << ", mean ratio " << settled.meanForceRatio << ", max ratio " << settled.maxForceRatio
+        << ", isolated " << sim.stats().isolatedBodies;
     progress.message(msg.str());
   }
 
@@ -294,6 +295,11 @@ RunOutcome runScenario(const ScenarioConfig& config, const RunOptions& options) 
      << ",\n"
      << "  \"e_initial\": " << jsonNumber(eInitial) << ",\n"
      << "  \"e_sedimentation\": " << jsonNumber(outcome.voidRatioAfterSedimentation) << ",\n"
+     << "  \"e_sedimentation_definition\": \"bed up to the highest platelet point\",\n"
+     << "  \"e_first_level\": "
+     << jsonNumber(recorder.compression().empty() ? std::nan("")
+                                                  : recorder.compression().front().voidRatio)
+     << ",\n"
      << "  \"sedimentation_at_rest\": " << (outcome.settled ? "true" : "false") << ",\n"
      << "  \"sedimentation_steps\": " << sedSteps << ",\n"
      << "  \"sedimentation_wall_time_s\": " << jsonNumber(sedTime) << ",\n"

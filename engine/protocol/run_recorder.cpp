@@ -1,5 +1,6 @@
 #include "engine/protocol/run_recorder.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -35,6 +36,13 @@ Record observe(const Simulation& sim, const std::string& stage, const std::strin
   const std::vector<PairSample> pairs = sim.pairSamples();
   r.contactStress = contactStress(pairs, sim.wallSamples(), box.volume());
   r.voidRatio = voidRatio(sim.library().prisms(), c);
+  // During sedimentation the top wall is far above the bed, so the box's e stays at its
+  // initial value; the bed's e uses the box up to the highest platelet point instead.
+  {
+    Box bed = box;
+    bed.upper.z() = std::min(box.upper.z(), sim.highestPoint());
+    r.bedVoidRatio = voidRatio(bed.volume(), solidVolume(sim.library().prisms(), c));
+  }
   r.coordination = coordination(pairs, static_cast<int>(c.size()));
   r.fabric = fabricTensor(c);
   r.fabricIndex = fabricIndex(r.fabric);
@@ -51,7 +59,7 @@ Record observe(const Simulation& sim, const std::string& stage, const std::strin
 std::string recordsCsv(const std::vector<Record>& records) {
   std::ostringstream out;
   out << "state,stage,step,wall_time_s,target_kPa,converged,p_kPa,p_bottom_kPa,p_contact_kPa,"
-         "sxx_kPa,syy_kPa,szz_kPa,sxy_kPa,sxz_kPa,syz_kPa,e,Iv,CN,CN_contact,n_interacting,"
+         "sxx_kPa,syy_kPa,szz_kPa,sxy_kPa,sxz_kPa,syz_kPa,e,e_bed,Iv,CN,CN_contact,n_interacting,"
          "n_contact,n_face_face,n_edge_face,n_other,IF,Fxx,Fyy,Fzz,Fxy,Fxz,Fyz";
   for (int b = 0; b < 9; ++b) out << ",incl_" << 10 * b << "_" << 10 * (b + 1);
   out << ",mean_force_ratio,max_force_ratio,kinetic_energy_J,inertia_ratio,height_m\n";
@@ -66,9 +74,10 @@ std::string recordsCsv(const std::vector<Record>& records) {
     for (const auto& [a, b] : {std::pair{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}}) {
       out << ',' << number(s(a, b) / kKiloPascal);
     }
-    out << ',' << number(r.voidRatio) << ',' << number(r.iv) << ',' << number(n.cn) << ','
-        << number(n.cnContact) << ',' << n.interacting << ',' << n.contacts << ',' << n.faceToFace
-        << ',' << n.edgeToFace << ',' << n.other << ',' << number(r.fabricIndex);
+    out << ',' << number(r.voidRatio) << ',' << number(r.bedVoidRatio) << ',' << number(r.iv) << ','
+        << number(n.cn) << ',' << number(n.cnContact) << ',' << n.interacting << ',' << n.contacts
+        << ',' << n.faceToFace << ',' << n.edgeToFace << ',' << n.other << ','
+        << number(r.fabricIndex);
     for (const auto& [a, b] : {std::pair{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}}) {
       out << ',' << number(f(a, b));
     }

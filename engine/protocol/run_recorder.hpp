@@ -21,7 +21,8 @@ struct Record {
   bool converged = false;             // the rest / equilibrium criteria were met
   double pTop = 0, pBottom = 0;       // wall force / cross-section [MPa]
   Mat3 contactStress = Mat3::Zero();  // Love-Weber [MPa]
-  double voidRatio = 0;
+  double voidRatio = 0;               // of the box between the walls (SPEC 11)
+  double bedVoidRatio = 0;            // of the bed: the box cut at the highest platelet point
   CoordinationCounts coordination;
   Mat3 fabric = Mat3::Zero();
   double fabricIndex = 0;
