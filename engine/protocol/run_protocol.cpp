@@ -77,12 +77,7 @@ SimulationParams simulationParams(const ScenarioConfig& config) {
   return p;
 }
 
-std::string jsonNumber(double x) {
-  if (!std::isfinite(x)) return "null";
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.10g", x);
-  return buffer;
-}
+std::string jsonNumber(double x) { return std::isfinite(x) ? formatNumber(x) : "null"; }
 
 }  // namespace
 

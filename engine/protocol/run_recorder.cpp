@@ -11,16 +11,23 @@
 namespace claydem::engine {
 namespace {
 
-std::string number(double x) {
+constexpr double kKiloPascal = 1e3 * units::kPascal;  // 1 kPa in MPa
+
+}  // namespace
+
+std::string formatNumber(double x) {
   if (!std::isfinite(x)) return "";
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.10g", x);
   return buffer;
 }
 
-constexpr double kKiloPascal = 1e3 * units::kPascal;  // 1 kPa in MPa
-
-}  // namespace
+double bedVoidRatio(const Simulation& sim) {
+  const Configuration& c = sim.configuration();
+  Box bed = c.box;
+  bed.upper.z() = std::min(bed.upper.z(), sim.highestPoint());
+  return voidRatio(bed.volume(), solidVolume(sim.library().prisms(), c));
+}
 
 Record observe(const Simulation& sim, const std::string& stage, const std::string& state) {
   Record r;
@@ -36,13 +43,7 @@ Record observe(const Simulation& sim, const std::string& stage, const std::strin
   const std::vector<PairSample> pairs = sim.pairSamples();
   r.contactStress = contactStress(pairs, sim.wallSamples(), box.volume());
   r.voidRatio = voidRatio(sim.library().prisms(), c);
-  // During sedimentation the top wall is far above the bed, so the box's e stays at its
-  // initial value; the bed's e uses the box up to the highest platelet point instead.
-  {
-    Box bed = box;
-    bed.upper.z() = std::min(box.upper.z(), sim.highestPoint());
-    r.bedVoidRatio = voidRatio(bed.volume(), solidVolume(sim.library().prisms(), c));
-  }
+  r.bedVoidRatio = bedVoidRatio(sim);
   r.coordination = coordination(pairs, static_cast<int>(c.size()));
   r.fabric = fabricTensor(c);
   r.fabricIndex = fabricIndex(r.fabric);
@@ -67,24 +68,24 @@ std::string recordsCsv(const std::vector<Record>& records) {
     const Mat3& s = r.contactStress;
     const Mat3& f = r.fabric;
     const CoordinationCounts& n = r.coordination;
-    out << r.state << ',' << r.stage << ',' << r.step << ',' << number(r.wallTime) << ','
-        << (r.targetPressure > 0 ? number(r.targetPressure / kKiloPascal) : "") << ','
-        << (r.converged ? 1 : 0) << ',' << number(r.pTop / kKiloPascal) << ','
-        << number(r.pBottom / kKiloPascal) << ',' << number(s(2, 2) / kKiloPascal);
+    out << r.state << ',' << r.stage << ',' << r.step << ',' << formatNumber(r.wallTime) << ','
+        << (r.targetPressure > 0 ? formatNumber(r.targetPressure / kKiloPascal) : "") << ','
+        << (r.converged ? 1 : 0) << ',' << formatNumber(r.pTop / kKiloPascal) << ','
+        << formatNumber(r.pBottom / kKiloPascal) << ',' << formatNumber(s(2, 2) / kKiloPascal);
     for (const auto& [a, b] : {std::pair{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}}) {
-      out << ',' << number(s(a, b) / kKiloPascal);
+      out << ',' << formatNumber(s(a, b) / kKiloPascal);
     }
-    out << ',' << number(r.voidRatio) << ',' << number(r.bedVoidRatio) << ',' << number(r.iv) << ','
-        << number(n.cn) << ',' << number(n.cnContact) << ',' << n.interacting << ',' << n.contacts
-        << ',' << n.faceToFace << ',' << n.edgeToFace << ',' << n.other << ','
-        << number(r.fabricIndex);
+    out << ',' << formatNumber(r.voidRatio) << ',' << formatNumber(r.bedVoidRatio) << ','
+        << formatNumber(r.iv) << ',' << formatNumber(n.cn) << ',' << formatNumber(n.cnContact)
+        << ',' << n.interacting << ',' << n.contacts << ',' << n.faceToFace << ',' << n.edgeToFace
+        << ',' << n.other << ',' << formatNumber(r.fabricIndex);
     for (const auto& [a, b] : {std::pair{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}}) {
-      out << ',' << number(f(a, b));
+      out << ',' << formatNumber(f(a, b));
     }
     for (int count : r.inclinations) out << ',' << count;
-    out << ',' << number(r.meanForceRatio) << ',' << number(r.maxForceRatio) << ','
-        << number(r.kineticEnergy / units::kJoule) << ',' << number(r.inertiaRatio) << ','
-        << number(r.height / units::kMetre) << '\n';
+    out << ',' << formatNumber(r.meanForceRatio) << ',' << formatNumber(r.maxForceRatio) << ','
+        << formatNumber(r.kineticEnergy / units::kJoule) << ',' << formatNumber(r.inertiaRatio)
+        << ',' << formatNumber(r.height / units::kMetre) << '\n';
   }
   return out.str();
 }

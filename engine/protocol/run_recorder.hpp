@@ -36,6 +36,13 @@ struct Record {
 
 Record observe(const Simulation& sim, const std::string& stage, const std::string& state);
 
+// e of the bed: the box cut at the highest platelet point (during sedimentation the top
+// wall is far above the bed, so the box's e stays at its initial value). O(N), no pairs.
+double bedVoidRatio(const Simulation& sim);
+
+// 10 significant digits; empty for a non-finite value (an empty CSV cell).
+std::string formatNumber(double x);
+
 // The CSV text of a list of records (header + rows), SI-friendly units in the column names.
 std::string recordsCsv(const std::vector<Record>& records);
 

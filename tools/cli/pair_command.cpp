@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,7 @@
 #include "engine/config/pair_config.hpp"
 #include "engine/output/atomic_file.hpp"
 #include "engine/pair_sweep.hpp"
+#include "tools/cli/arguments.hpp"
 #include "tools/cli/commands.hpp"
 
 namespace claydem::cli {
@@ -31,45 +33,12 @@ std::string resolvedPairYaml(const engine::PairSweepConfig& config) {
 }  // namespace
 
 int pairCommand(const std::vector<std::string>& args) {
-  std::string input, outDir;
-  int threads = 0;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "-h" || a == "--help") {
-      std::fputs(kPairUsage, stdout);
-      return kExitOk;
-    }
-    if ((a == "--out" || a == "--threads") && i + 1 >= args.size()) {
-      std::fprintf(stderr, "claydem pair: %s needs a value\n%s", a.c_str(), kPairUsage);
-      return kExitBadInput;
-    }
-    if (a == "--out") {
-      outDir = args[++i];
-    } else if (a == "--threads") {
-      const std::string& value = args[++i];
-      try {
-        size_t used = 0;
-        threads = std::stoi(value, &used);
-        if (used != value.size() || threads < 1) throw std::invalid_argument(value);
-      } catch (const std::exception&) {
-        std::fprintf(stderr, "claydem pair: --threads needs a positive integer, got '%s'\n",
-                     value.c_str());
-        return kExitBadInput;
-      }
-    } else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr, "claydem pair: unknown option '%s'\n%s", a.c_str(), kPairUsage);
-      return kExitBadInput;
-    } else if (input.empty()) {
-      input = a;
-    } else {
-      std::fprintf(stderr, "claydem pair: unexpected argument '%s'\n%s", a.c_str(), kPairUsage);
-      return kExitBadInput;
-    }
-  }
-  if (input.empty() || outDir.empty()) {
-    std::fputs(kPairUsage, stderr);
-    return kExitBadInput;
-  }
+  int status = kExitOk;
+  const std::optional<CommandLine> line = parseCommandLine(args, "pair", kPairUsage, {}, status);
+  if (!line) return status;
+  const std::string& input = line->input;
+  const std::string& outDir = line->outDir;
+  const int threads = line->threads;
 
   engine::Diagnostics diagnostics(input);
   const auto config = engine::loadPairConfig(input, diagnostics);
