@@ -115,6 +115,9 @@ PairCore evaluateCore(const PlacedPrism& platelet1, const PlacedPrism& platelet2
     return m;
   }();
 
+  // The van der Waals scheme that applies at this angle (SPEC 6: the cuboid when theta
+  // exceeds the switch angle), whether or not the pair is within range.
+  out.vdwCuboid = above(frame.theta, params.vdwSwitchAngle);
   if (closest.distance <= params.cutoff) {
     const geometry::ChordPieces pieces = geometry::chordPieces(frame.overlap);
     const bool exact = params.integration == Integration::Exact;
@@ -140,8 +143,15 @@ PairCore evaluateCore(const PlacedPrism& platelet1, const PlacedPrism& platelet2
           lowest = std::min(lowest, plane.normal.dot(platelet1.pose.toWorld(v)) - plane.offset);
         }
         const double cuboidShift = std::max(shift, params.mechanicalGap - lowest);
-        out.vanDerWaals = vanDerWaalsCuboid(prism1, platelet1.pose, plane, ladder, cuboidShift);
-        out.vdwCuboid = true;
+        // Only the part of the cuboid over platelet 2's facet is attracted by it
+        // (docs/physics.md, "Cuboid footprint"); SPEC 6's slab is infinite.
+        const Parallelepiped cuboid = edgeToFaceCuboid(prism1, platelet1.pose, plane);
+        const double fraction = cuboidFootprintFraction(cuboid, prism2, platelet2.pose);
+        if (fraction > 0) {
+          out.vanDerWaals = parallelepipedAttraction(cuboid, plane, ladder, cuboidShift);
+          out.vanDerWaals.force *= fraction;
+          out.vanDerWaals.moment *= fraction;
+        }
       } else if (pieces.size > 0) {
         out.vanDerWaals =
             exact ? vanDerWaalsExact(frame, pieces, ladder, prism1.thickness(), facetShift)

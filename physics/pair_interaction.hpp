@@ -53,7 +53,7 @@ struct PairForces {
   Wrench doubleLayer, vanDerWaals, mechanical;  // parts, each on platelet 1
   double theta = 0;                             // acute angle between the normals [rad]
   double netDistance = 0;                       // d_n [nm] (negative: overlap)
-  bool vdwCuboid = false;                       // the large-angle scheme was used
+  bool vdwCuboid = false;                       // theta is in the large-angle scheme's range
   // Totals: force on each platelet and torque about its own centroid.
   Vec3 force1 = Vec3::Zero(), torque1 = Vec3::Zero();
   Vec3 force2 = Vec3::Zero(), torque2 = Vec3::Zero();

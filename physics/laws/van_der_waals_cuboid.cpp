@@ -40,6 +40,7 @@
 #include <cmath>
 #include <vector>
 
+#include "geometry/polygon_clip.hpp"
 #include "physics/ladder_integral.hpp"
 #include "physics/laws/separation_floor.hpp"
 
@@ -188,6 +189,34 @@ Wrench parallelepipedAttraction(const Parallelepiped& box, const SlabPlane& plan
   out.force = -(volume * m[0]) * plane.normal;
   out.moment = plane.normal.cross(volume * firstMoment);
   return out;
+}
+
+double cuboidFootprintFraction(const Parallelepiped& box, const geometry::Prism& prism2,
+                               const Pose& pose2) {
+  // Work in platelet 2's body frame, where its facets are z = +-t2/2 and the orthogonal
+  // projection on them drops z.
+  const Quat toBody = pose2.orientation.conjugate();
+  auto project = [&](const Vec3& world) {
+    const Vec3 b = toBody * (world - pose2.position);
+    return Vec2(b.x(), b.y());
+  };
+  geometry::SmallPolygon face;
+  face.push(project(box.corner));
+  face.push(project(box.corner + box.edge1));
+  face.push(project(box.corner + box.edge1 + box.edge2));
+  face.push(project(box.corner + box.edge2));
+  geometry::makeCounterClockwise(face);
+  const double faceArea = geometry::area(face);
+  const double scale = box.edge1.norm() * box.edge2.norm();
+  if (!(faceArea > 1e-12 * scale)) return 1.0;
+
+  geometry::SmallPolygon facet;
+  for (const Vec2& v : prism2.polygon().vertices()) facet.push(v);
+  geometry::makeCounterClockwise(facet);
+  geometry::SmallPolygon inside;
+  geometry::intersectConvex(face, facet, inside);
+  if (inside.empty()) return 0.0;
+  return std::clamp(geometry::area(inside) / faceArea, 0.0, 1.0);
 }
 
 Wrench vanDerWaalsCuboid(const geometry::Prism& prism1, const Pose& pose1, const SlabPlane& plane,

@@ -44,6 +44,17 @@ Parallelepiped edgeToFaceCuboid(const geometry::Prism& prism1, const Pose& pose1
 Wrench parallelepipedAttraction(const Parallelepiped& box, const SlabPlane& plane,
                                 const VanDerWaalsSlabLadder& ladder, double shift);
 
+// The part of the cuboid that lies over platelet 2's facet (docs/physics.md, "Cuboid
+// footprint"): the area fraction of the near face EABF, projected orthogonally on platelet 2's
+// facet plane, that falls inside platelet 2's polygon, in [0, 1]. SPEC 6's slab 2' is
+// infinite, so a platelet standing beside platelet 2's rim would be pulled towards a plane
+// that is not there; the engine multiplies the cuboid's wrench by this fraction. It is 1
+// whenever the face lies over the facet (every configuration of the paper's figures) and
+// falls continuously to 0 as the face moves past the rim. A face seen edge-on (zero projected
+// area, impossible above the switch angle) counts as 1, SPEC 6 as written.
+double cuboidFootprintFraction(const Parallelepiped& box, const geometry::Prism& prism2,
+                               const Pose& pose2);
+
 // SPEC 6 end to end: edgeToFaceCuboid then parallelepipedAttraction.
 Wrench vanDerWaalsCuboid(const geometry::Prism& prism1, const Pose& pose1, const SlabPlane& plane,
                          const VanDerWaalsSlabLadder& ladder, double shift);

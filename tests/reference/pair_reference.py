@@ -840,8 +840,26 @@ class Snapshot:
         Fm = (W2 * I0).sum()
         R = Fm * origin + (W2 * I0 * a).sum() * ea + (W2 * I0 * b).sum() * eb \
             + (W2 * I1).sum() * ec
-        return self._wrench(Fm, R, -n2, self.P1.c, self.P2.c,
+        frac = self.cuboid_footprint(E, axes)
+        return self._wrench(frac * Fm, frac * R, -n2, self.P1.c, self.P2.c,
                             cfg.hamaker / (2.0 * math.pi) * 1e9, 1e-9)
+
+    def cuboid_footprint(self, E, axes):
+        """docs/physics.md "Cuboid footprint": the fraction of the face E, eA, eF projected
+        orthogonally on platelet 2's facet plane that lies inside platelet 2's polygon."""
+        P2 = self.P2
+        (eA, lA), (eF, lF) = axes[0], axes[1]
+        corners = [E, E + lA * eA, E + lA * eA + lF * eF, E + lF * eF]
+        face = np.array([(P2.R.T @ (q - P2.c))[:2] for q in corners])
+        face = ccw(face)
+        a_face, _, _ = poly_area_centroid(face)
+        if not (abs(a_face) > 1e-12 * lA * lF):
+            return 1.0
+        inside = clip_convex(face, P2.poly)
+        if len(inside) < 3:
+            return 0.0
+        a_in, _, _ = poly_area_centroid(inside)
+        return min(1.0, max(0.0, a_in / abs(a_face)))
 
     # -------------------------------------------------------------- SPEC 8
     def mechanical(self, dn, pa, pb):

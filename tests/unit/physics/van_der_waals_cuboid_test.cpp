@@ -590,5 +590,91 @@ TEST(VanDerWaalsCuboid, BoxThroughThePlaneStaysFinite) {
   EXPECT_LT(relativeError(through.moment, floor.moment), 1e-14);
 }
 
+// ---------------------------------------------------------------------------------------
+// (f) The cuboid's footprint over platelet 2's facet (docs/physics.md, "Cuboid footprint").
+// Platelet 2: a 1000 nm square centred at the origin, 40 nm thick, its upper facet z = 0
+// (centroid at z = -20). The near face EABF is a horizontal rectangle 40 nm (along x) by
+// 300 nm (along y) at z = 1 nm; as it slides across the rim x = 500 the fraction of it
+// inside the square is the exact overlap length / 40.
+
+geometry::Prism squarePlatelet(double side, double thickness) {
+  const double h = 0.5 * side;
+  return geometry::Prism::create(
+             geometry::ConvexPolygon::create({{-h, -h}, {h, -h}, {h, h}, {-h, h}}).value(),
+             thickness)
+      .value();
+}
+
+Parallelepiped horizontalFace(double xLow) {
+  Parallelepiped box;
+  box.corner = Vec3(xLow, -150, 1);
+  box.edge1 = Vec3(40, 0, 0);
+  box.edge2 = Vec3(0, 300, 0);
+  box.edge3 = Vec3(0, 0, 200);  // into platelet 1, away from the plane
+  return box;
+}
+
+TEST(VanDerWaalsCuboid, FootprintFractionIsTheAreaOverTheFacet) {
+  const geometry::Prism square = squarePlatelet(1000, 40);
+  Pose pose2;
+  pose2.position = Vec3(0, 0, -20);
+  for (const double xLow : {-300.0, 460.0}) {  // fully over the facet (up to the rim)
+    EXPECT_DOUBLE_EQ(cuboidFootprintFraction(horizontalFace(xLow), square, pose2), 1.0);
+  }
+  for (const double xLow : {470.0, 490.0, 495.0}) {  // straddling the rim x = 500
+    EXPECT_NEAR(cuboidFootprintFraction(horizontalFace(xLow), square, pose2), (500.0 - xLow) / 40.0,
+                1e-12);
+  }
+  for (const double xLow : {500.0, 520.0, -2000.0}) {  // beside the rim, or far away
+    EXPECT_EQ(cuboidFootprintFraction(horizontalFace(xLow), square, pose2), 0.0);
+  }
+  // Platelet 2 turned by 90 deg about z: the same square, the same fractions; moved by
+  // (100, 0, 0): the rim moves with it.
+  Pose turned = pose2;
+  turned.orientation = Quat(Eigen::AngleAxisd(std::numbers::pi / 2, Vec3::UnitZ()));
+  EXPECT_NEAR(cuboidFootprintFraction(horizontalFace(480), square, turned), 0.5, 1e-12);
+  Pose moved = pose2;
+  moved.position.x() += 100;
+  EXPECT_NEAR(cuboidFootprintFraction(horizontalFace(580), square, moved), 0.5, 1e-12);
+  // The projection is orthogonal to platelet 2's plane: lifting the face or tilting it
+  // within the rim's normal plane (edge2 gains a z part) changes nothing.
+  Parallelepiped tilted = horizontalFace(480);
+  tilted.corner.z() += 7;
+  tilted.edge2 = Vec3(0, 300, 60);
+  EXPECT_NEAR(cuboidFootprintFraction(tilted, square, pose2), 0.5, 1e-12);
+}
+
+TEST(VanDerWaalsCuboid, PlateletBesideTheRimIsNotAttractedByTheMissingPlane) {
+  // A platelet standing at 90 deg just beside platelet 2's rim, its lowest edge 5 nm below
+  // platelet 2's upper facet (the configuration that kept bonds from resting, docs/engine.md):
+  // the solids are 2 nm apart, within the cut-off, and SPEC 6's infinite slab would pull it
+  // down hard; only the part over the facet counts, here none. Moved over the facet, the
+  // fraction is 1 and the pair gets SPEC 6's cuboid exactly.
+  const geometry::Prism square = squarePlatelet(1000, 40);
+  const geometry::Prism standing = squarePlatelet(600, 40);
+  Pose pose2;
+  pose2.position = Vec3(0, 0, -20);
+  auto place = [&](double xCentre, double zLowest) {
+    Pose p;
+    p.orientation = Quat(Eigen::AngleAxisd(std::numbers::pi / 2, Vec3::UnitY()));
+    p.position = Vec3(xCentre, 0, zLowest + 300);  // body x -> world -z: half side 300 down
+    return p;
+  };
+  SlabPlane plane;
+  plane.offset = 0;
+  plane.thickness = 40;
+  const VanDerWaalsSlabLadder ladder(kHamaker, 40);
+
+  const Pose beside = place(522, -5);  // faces at x = 502 .. 542: 2 nm beside the rim
+  const Parallelepiped besideBox = edgeToFaceCuboid(standing, beside, plane);
+  EXPECT_EQ(cuboidFootprintFraction(besideBox, square, pose2), 0.0);
+  const Wrench infinite = vanDerWaalsCuboid(standing, beside, plane, ladder, 5.9);
+  EXPECT_LT(infinite.force.z(), -1.0);  // what the infinite slab alone would give [pN]
+
+  const Pose over = place(300, 1);  // faces at x = 280 .. 320, 1 nm above the facet
+  const Parallelepiped overBox = edgeToFaceCuboid(standing, over, plane);
+  EXPECT_DOUBLE_EQ(cuboidFootprintFraction(overBox, square, pose2), 1.0);
+}
+
 }  // namespace
 }  // namespace claydem::physics
