@@ -11,9 +11,13 @@ add_library(claydem_engine
   protocol/generation.cpp
   core/platelet_library.cpp
   core/simulation.cpp
+  core/guards.cpp
   protocol/run_protocol.cpp
   protocol/run_recorder.cpp
   pair_sweep.cpp
+  checkpoint/byte_stream.cpp
+  checkpoint/checksum.cpp
+  checkpoint/checkpoint.cpp
 )
 target_include_directories(claydem_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(claydem_engine PUBLIC claydem_physics claydem_geometry yaml-cpp OpenMP::OpenMP_CXX claydem_flags)

@@ -433,32 +433,47 @@ ClosestPoints prismSeparatingAxis(const Prism& prism1, const Pose& pose1, const 
   }
   ClosestPoints out;
   double best = -std::numeric_limits<double>::infinity();  // the largest signed separation
+  double bestMin1 = 0, bestMax2 = 0;
   for (Vec3 axis : axes) {
     if (axis.dot(pose1.position - pose2.position) < 0) axis = -axis;  // from 2 towards 1
     double min1 = std::numeric_limits<double>::infinity(), max2 = -min1;
-    Vec3 p1 = Vec3::Zero(), p2 = Vec3::Zero();
-    for (const Vec3& x : w1) {
-      if (axis.dot(x) < min1) {
-        min1 = axis.dot(x);
-        p1 = x;
-      }
-    }
-    for (const Vec3& x : w2) {
-      if (axis.dot(x) > max2) {
-        max2 = axis.dot(x);
-        p2 = x;
-      }
-    }
+    for (const Vec3& x : w1) min1 = std::min(min1, axis.dot(x));
+    for (const Vec3& x : w2) max2 = std::max(max2, axis.dot(x));
     const double separation = min1 - max2;
     if (separation > best) {
       best = separation;
       out.normal = axis;
-      out.pointOn1 = p1;
-      out.pointOn2 = p2;
+      bestMin1 = min1;
+      bestMax2 = max2;
     }
   }
   out.distance = best;
   out.valid = std::isfinite(best);
+  if (!out.valid) return out;
+
+  // Witness points on the contact: the centroids of each prism's support feature along the
+  // axis (the vertices within a round-off band of the extreme: a vertex, an edge or a face),
+  // moved to a common lateral position (their mean), so that pointOn1 - pointOn2 =
+  // distance * normal exactly as for GJK/EPA. Single extreme vertices would do for the
+  // distance but not for the contact point: on parallel faces they can be a platelet's
+  // width apart.
+  const Vec3& n = out.normal;
+  const double band = 1e-9 * (1.0 + std::abs(bestMin1) + std::abs(bestMax2));
+  auto featureCentroid = [&](const std::vector<Vec3>& w, double extreme) {
+    Vec3 sum = Vec3::Zero();
+    int count = 0;
+    for (const Vec3& x : w) {
+      if (std::abs(n.dot(x) - extreme) <= band) {
+        sum += x;
+        ++count;
+      }
+    }
+    return Vec3(sum / std::max(count, 1));
+  };
+  const Vec3 mean = 0.5 * (featureCentroid(w1, bestMin1) + featureCentroid(w2, bestMax2));
+  const Vec3 lateral = mean - n.dot(mean) * n;
+  out.pointOn1 = lateral + bestMin1 * n;
+  out.pointOn2 = lateral + bestMax2 * n;
   return out;
 }
 

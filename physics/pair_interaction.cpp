@@ -7,6 +7,7 @@
 #include "geometry/bands.hpp"
 #include "geometry/pair_frame.hpp"
 #include "physics/laws/double_layer.hpp"
+#include "physics/laws/separation_floor.hpp"
 #include "physics/laws/van_der_waals_cuboid.hpp"
 #include "physics/laws/van_der_waals_midplane.hpp"
 
@@ -232,7 +233,8 @@ PairStepForces evaluatePairStep(const PlacedPrism& platelet1, const PlacedPrism&
   }
   sumTotals(out, c1, c2);
 
-  const double h = std::max(closest.distance, params.mechanicalGap);
+  // kMinSeparation keeps 2 / h finite when d_m = 0 and the solids touch or overlap.
+  const double h = std::max({closest.distance, params.mechanicalGap, kMinSeparation});
   const double fDl = out.doubleLayer.force.norm();
   const double fVdw = out.vanDerWaals.force.norm();
   out.stiffness = fDl * std::max(medium.debyeKappa(), 2.0 / h) + 3.0 * fVdw / h +

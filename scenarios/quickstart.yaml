@@ -11,10 +11,18 @@ box:
   seed: 1
 medium:
   concentration: 0.16 mol/L
+interaction:
+  contact:
+    # Stiffer than Table 1's K_n = 2 E R = 1.83 N/m, under which an edge-to-face van der
+    # Waals bond (~60 nN at d_m) sinks ~30 nm into the face (docs/engine.md, "Contact
+    # stiffness").
+    normal_stiffness: 600 N/m
+integrator:
+  near_step_fraction: 1.0   # the in-contact step cap, 1.0 d_m: transmits the load
 sedimentation:
   max_steps: 20000
   record_every: 5000
 compression:
   control: stress
   levels: {from: 1 kPa, to: 1 MPa, per_decade: 4}
-  max_steps_per_level: 6000
+  max_steps_per_level: 12000

@@ -12,6 +12,9 @@ packages=(
   libbenchmark-dev
   python3-matplotlib   # plots, run with /usr/bin/python3
   python3-numpy python3-yaml  # the independent reference test (tests/reference)
+  # Hardening (docs/hardening.md): clang with libFuzzer and the sanitizer runtimes, and
+  # LLVM's OpenMP runtime with its Archer tool, which ThreadSanitizer understands.
+  clang-14 libclang-rt-14-dev libomp-14-dev
 )
 
 missing=()

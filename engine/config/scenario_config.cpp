@@ -491,6 +491,55 @@ void readOutput(const YAML::Node& node, OutputConfig& output, Diagnostics& diagn
   reader.seconds("log_interval", output.logInterval);
 }
 
+void readCheckpoint(const YAML::Node& node, CheckpointConfig& checkpoint,
+                    Diagnostics& diagnostics) {
+  if (isWord(node, kNone)) {
+    checkpoint.enabled = false;
+    return;
+  }
+  if (node.IsDefined() && node.IsScalar()) {
+    diagnostics.rejectNode(node, "checkpoint", "must be a map of keys or none",
+                           "none, or keys enabled, every_steps, every_wall_time");
+    return;
+  }
+  diagnostics.checkKeys(node, "checkpoint", {"enabled", "every_steps", "every_wall_time"});
+  if (!isMapOrAbsent(node)) return;
+  SectionReader reader(node, "checkpoint", diagnostics);
+  reader.flag("enabled", checkpoint.enabled);
+  if (isWord(findKey(node, "every_steps"), kNone)) {
+    checkpoint.everySteps = 0;
+  } else {
+    reader.integer("every_steps", checkpoint.everySteps, 1, std::numeric_limits<long long>::max(),
+                   "10000");
+  }
+  // Wall-clock seconds, kept in SI.
+  if (isWord(findKey(node, "every_wall_time"), kNone)) {
+    checkpoint.everyWallTime = 0;
+  } else {
+    reader.seconds("every_wall_time", checkpoint.everyWallTime);
+  }
+}
+
+void readGuards(const YAML::Node& node, GuardParams& guards, Diagnostics& diagnostics) {
+  diagnostics.checkKeys(node, "guards", {"enabled", "max_overlap_fraction", "box_tolerance"});
+  if (!isMapOrAbsent(node)) return;
+  SectionReader reader(node, "guards", diagnostics);
+  reader.flag("enabled", guards.enabled);
+  reader.quantity("max_overlap_fraction", Dimension::Dimensionless, guards.maxOverlapFraction,
+                  positive, "must be > 0");
+  reader.quantity("box_tolerance", Dimension::Length, guards.boxTolerance, nonNegative,
+                  "must be >= 0");
+}
+
+// Wall-clock seconds as "10 s", "2 min", ... reading back exactly.
+std::string wallTimeText(double seconds) {
+  return exactText(seconds, {{60.0, "min"}, {3600.0, "h"}, {1.0, "s"}, {1e-3, "ms"}},
+                   [&](const std::string& text) {
+                     const Result<double> parsed = physics::parseQuantity(text, Dimension::Time);
+                     return parsed.ok() && parsed.value() / units::kSecond == seconds;
+                   });
+}
+
 }  // namespace
 
 const char* toString(IntegratorMode mode) {
@@ -549,7 +598,7 @@ std::optional<ScenarioConfig> loadScenarioConfig(const std::string& path,
   }
   diagnostics.checkKeys(root, "",
                         {"scenario", "platelets", "box", "medium", "interaction", "integrator",
-                         "sedimentation", "compression", "output"});
+                         "sedimentation", "compression", "output", "checkpoint", "guards"});
 
   ScenarioConfig config;
   config.sourceFile = path;
@@ -563,6 +612,8 @@ std::optional<ScenarioConfig> loadScenarioConfig(const std::string& path,
   readSedimentation(findKey(root, "sedimentation"), config.sedimentation, diagnostics);
   readCompression(findKey(root, "compression"), config.compression, diagnostics);
   readOutput(findKey(root, "output"), config.output, diagnostics);
+  readCheckpoint(findKey(root, "checkpoint"), config.checkpoint, diagnostics);
+  readGuards(findKey(root, "guards"), config.guards, diagnostics);
 
   if (diagnostics.items().size() != errorsBefore) return std::nullopt;
   return config;
@@ -659,6 +710,21 @@ YAML::Node describeScenario(const ScenarioConfig& config) {
         return parsed.ok() && parsed.value() / units::kSecond == o.logInterval;
       });
   root["output"] = output;
+
+  const CheckpointConfig& k = config.checkpoint;
+  YAML::Node checkpoint(YAML::NodeType::Map);
+  checkpoint["enabled"] = k.enabled;
+  checkpoint["every_steps"] = k.everySteps > 0 ? std::to_string(k.everySteps) : std::string(kNone);
+  checkpoint["every_wall_time"] =
+      k.everyWallTime > 0 ? wallTimeText(k.everyWallTime) : std::string(kNone);
+  root["checkpoint"] = checkpoint;
+
+  const GuardParams& g = config.guards;
+  YAML::Node guards(YAML::NodeType::Map);
+  guards["enabled"] = g.enabled;
+  guards["max_overlap_fraction"] = shortest(g.maxOverlapFraction);
+  guards["box_tolerance"] = lengthText(g.boxTolerance);
+  root["guards"] = guards;
   return root;
 }
 

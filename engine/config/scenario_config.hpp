@@ -23,6 +23,9 @@
 //                 strain_per_step: 2e-6, final_strain: 0.5, record_strain: 0.01,
 //                 final_stress: none | "5 MPa"}
 // output:        {states: true, paraview: true, log_interval: "10 s"}
+// checkpoint:    none, or {enabled: true, every_steps: 10000 | none,
+//                 every_wall_time: "10 min" | none}            (docs/checkpoints.md)
+// guards:        {enabled: true, max_overlap_fraction: 0.5, box_tolerance: 0 nm}
 //
 // Defaults are written as the loader computes them (number times unit factor), so that an
 // omitted key and the same value written out give bitwise the same double.
@@ -33,6 +36,7 @@
 #include <vector>
 
 #include "engine/config/yaml_diagnostics.hpp"
+#include "engine/core/guards.hpp"
 #include "physics/medium.hpp"
 #include "physics/pair_interaction.hpp"
 #include "physics/units.hpp"
@@ -117,6 +121,16 @@ struct OutputConfig {
                               // terminal (SI seconds, not internal ns)
 };
 
+// Periodic checkpoints (docs/checkpoints.md): one is written after every `everySteps` steps
+// or `everyWallTime` wall-clock seconds since the last one, whichever comes first, plus at
+// the start, at the end of sedimentation and of each load level, on SIGINT/SIGTERM and at the
+// end. They do not change the results.
+struct CheckpointConfig {
+  bool enabled = true;           // false (or `checkpoint: none`): no checkpoint at all
+  long long everySteps = 10000;  // steps between periodic checkpoints; 0: no step trigger
+  double everyWallTime = 600.0;  // wall-clock seconds (SI) between them; 0: no time trigger
+};
+
 struct ScenarioConfig {
   std::string sourceFile;
   std::string name;  // scenario.name, default: the file's stem
@@ -128,6 +142,8 @@ struct ScenarioConfig {
   SedimentationConfig sedimentation;
   CompressionConfig compression;
   OutputConfig output;
+  CheckpointConfig checkpoint;
+  GuardParams guards;  // engine/core/guards.hpp
 };
 
 // Loads and validates; on failure `diagnostics` holds every problem found and the result is

@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/checkpoint/byte_stream.hpp"
+
 namespace claydem::engine {
 namespace {
 
@@ -213,14 +215,24 @@ void Simulation::computePairs() {
     motion.rotation1 = lastRotation_[i];
     motion.displacement2 = lastDisplacement_[j];
     motion.rotation2 = lastRotation_[j];
+    const physics::ContactParams& contact =
+        library_.pairContact(config_.templateIds[i], config_.templateIds[j]);
     const physics::PairStepForces f = physics::evaluatePairStep(
-        {t1.prism, pose1}, {t2.prism, pose2}, closest, medium_, ip,
-        library_.pairContact(config_.templateIds[i], config_.templateIds[j]), motion, rec.history);
+        {t1.prism, pose1}, {t2.prism, pose2}, closest, medium_, ip, contact, motion, rec.history);
     out.evaluated = true;
     out.interacting = f.interacting;
     out.contact = f.contact;
     out.theta = f.theta;
     out.stiffness = f.stiffness;
+    // A pair that can close the gap to contact within one step (both bodies moving at the
+    // in-contact cap) counts its contact spring in the inertia scaling already, so the step
+    // that makes the contact is as stable as the ones after it; otherwise a stiff contact
+    // (K_n above the DLVO stiffness) makes bodies chatter in and out of contact
+    // (docs/engine.md, "Inertia scaling").
+    const double reachStep = params_.integrator.nearStepFraction * ip.mechanicalGap;
+    if (!f.contact && closest.distance < ip.mechanicalGap + 2.0 * reachStep) {
+      out.stiffness += contact.normalStiffness;
+    }
     out.overlap = f.contact ? ip.mechanicalGap - closest.distance : 0.0;
     out.force1 = f.force1;
     out.torque1 = f.torque1;
@@ -246,7 +258,9 @@ void Simulation::integrateBodies(double topWallStep) {
   const bool dynamic = ic.mode == IntegratorMode::Dynamic;
   const double dt = dt_;
   const double dm = params_.interaction.mechanicalGap;
-  const double wallReach = dm;
+  // Walls are evaluated for a body within reach of touching in one step (docs/engine.md).
+  const double wallContactReach = params_.integrator.nearStepFraction * dm;
+  const double wallReach = std::max(dm, 2.0 * wallContactReach);
 
   std::vector<double> ratio(n, 0.0), netForce(n, 0.0), scaleOf(n, 0.0), disp(n, 0.0),
       massRatio(n, 1.0), kinetic(n, 0.0);
@@ -300,7 +314,12 @@ void Simulation::integrateBodies(double topWallStep) {
         const Vec3 slip = lastDisplacement_[i];
         out = physics::evaluateWallContact(world, plane, wp, slip,
                                            wallHistory_[i][static_cast<std::size_t>(w)]);
-        if (!out.contact) continue;
+        if (!out.contact) {
+          // Within one step of touching (the body at the in-contact cap, the top wall at
+          // its servo cap): count the spring already, as for pairs (docs/engine.md).
+          if (out.gap < 2.0 * wallContactReach) stiffness += wp.normalStiffness;
+          continue;
+        }
         force += out.force;
         torque += (out.point - c).cross(out.force);
         stiffness += wp.normalStiffness;
@@ -555,6 +574,295 @@ double Simulation::contactEnergy() const {
     if (c.rollingStiffness > 0) e += 0.5 * h.rollingMoment.squaredNorm() / c.rollingStiffness;
   }
   return e;
+}
+
+// ---------------------------------------------------------------------------------------
+// Checkpoints (docs/checkpoints.md).
+
+namespace {
+
+void writeVec3s(checkpoint::ByteWriter& out, const std::vector<Vec3>& v) {
+  out.u64(v.size());
+  for (const Vec3& x : v) out.vec3(x);
+}
+
+void writeDoubles(checkpoint::ByteWriter& out, const std::vector<double>& v) {
+  out.u64(v.size());
+  for (const double x : v) out.f64(x);
+}
+
+void writeInts(checkpoint::ByteWriter& out, const std::vector<int>& v) {
+  out.u64(v.size());
+  for (const int x : v) out.i32(x);
+}
+
+std::vector<Vec3> readVec3s(checkpoint::ByteReader& in, std::size_t expected, const char* what) {
+  const std::size_t n = in.count(24);
+  if (n != expected) {
+    in.fail(std::string(what) + ": " + std::to_string(n) + " entries, expected " +
+            std::to_string(expected));
+  }
+  std::vector<Vec3> v(n);
+  for (Vec3& x : v) x = in.vec3();
+  return v;
+}
+
+std::vector<double> readDoubles(checkpoint::ByteReader& in, std::size_t expected,
+                                const char* what) {
+  const std::size_t n = in.count(8);
+  if (n != expected) {
+    in.fail(std::string(what) + ": " + std::to_string(n) + " entries, expected " +
+            std::to_string(expected));
+  }
+  std::vector<double> v(n);
+  for (double& x : v) x = in.f64();
+  return v;
+}
+
+std::vector<int> readInts(checkpoint::ByteReader& in) {
+  std::vector<int> v(in.count(4));
+  for (int& x : v) x = in.i32();
+  return v;
+}
+
+void writeWallForce(checkpoint::ByteWriter& out, const physics::WallContactForce& f) {
+  out.boolean(f.contact);
+  out.vec3(f.force);
+  out.vec3(f.point);
+  out.f64(f.overlap);
+  out.f64(f.gap);
+}
+
+physics::WallContactForce readWallForce(checkpoint::ByteReader& in) {
+  physics::WallContactForce f;
+  f.contact = in.boolean();
+  f.force = in.vec3();
+  f.point = in.vec3();
+  f.overlap = in.f64();
+  f.gap = in.f64();
+  return f;
+}
+
+}  // namespace
+
+void Simulation::saveState(checkpoint::ByteWriter& out) const {
+  const std::size_t n = config_.size();
+  out.tag("SIM1");
+  out.u64(n);
+  out.u64(static_cast<std::uint64_t>(library_.size()));
+  out.f64(dt_);
+  out.i64(steps_);
+  // Configuration and box.
+  for (std::size_t i = 0; i < n; ++i) {
+    out.i32(config_.templateIds[i]);
+    out.vec3(config_.positions[i]);
+    out.quat(config_.orientations[i]);
+  }
+  out.vec3(config_.box.lower);
+  out.vec3(config_.box.upper);
+  // Per-body integrator state.
+  writeVec3s(out, velocity_);
+  writeVec3s(out, angularVelocity_);
+  writeVec3s(out, angularMomentum_);
+  writeVec3s(out, lastDisplacement_);
+  writeVec3s(out, lastRotation_);
+  writeDoubles(out, travel_);
+  writeDoubles(out, travelAtRebuild_);
+  writeDoubles(out, scaledMass_);
+  writeDoubles(out, scaledInertia_);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int w = 0; w < 6; ++w) {
+      out.vec3(wallHistory_[i][static_cast<std::size_t>(w)].shearForce);
+      writeWallForce(out, wallOut_[i][static_cast<std::size_t>(w)]);
+    }
+  }
+  // Pairs.
+  out.tag("PAIR");
+  out.u64(pairs_.size());
+  for (const PairRecord& r : pairs_) {
+    out.i32(r.body1);
+    out.i32(r.body2);
+    out.i32(r.gjk.count);
+    for (int k = 0; k < 4; ++k) {
+      out.i32(r.gjk.idA[static_cast<std::size_t>(k)]);
+      out.i32(r.gjk.idB[static_cast<std::size_t>(k)]);
+    }
+    out.vec3(r.history.shearForce);
+    out.vec3(r.history.rollingMoment);
+    out.vec3(r.history.normal);
+    out.f64(r.distance);
+    out.f64(r.travel1);
+    out.f64(r.travel2);
+    out.boolean(r.known);
+  }
+  out.u64(pairOut_.size());
+  for (const PairResult& r : pairOut_) {
+    out.boolean(r.evaluated);
+    out.boolean(r.interacting);
+    out.boolean(r.contact);
+    out.f64(r.theta);
+    out.f64(r.distanceBound);
+    out.f64(r.stiffness);
+    out.f64(r.overlap);
+    out.f64(r.forceMagnitude);
+    out.vec3(r.force1);
+    out.vec3(r.torque1);
+    out.vec3(r.torque2);
+  }
+  writeInts(out, bodyPairStart_);
+  writeInts(out, bodyPairs_);
+  out.boolean(needRebuild_);
+  // The last step's statistics and the kinetic-energy bookkeeping.
+  out.tag("STAT");
+  const StepStats& st = stats_;
+  out.f64(st.meanForceRatio);
+  out.f64(st.maxForceRatio);
+  out.i32(st.maxRatioBody);
+  out.f64(st.maxDisplacement);
+  out.boolean(st.everyBodyInteracts);
+  out.i32(st.isolatedBodies);
+  out.f64(st.kineticEnergy);
+  out.f64(st.inertiaRatio);
+  out.f64(st.maxInertiaRatio);
+  for (const double f : st.wallForce) out.f64(f);
+  out.f64(st.topWallStiffness);
+  out.f64(st.topWallClearance);
+  out.f64(st.highestPoint);
+  out.i32(st.candidatePairs);
+  out.i32(st.evaluatedPairs);
+  out.i32(st.interactingPairs);
+  out.i32(st.contactPairs);
+  out.boolean(st.rebuilt);
+  out.f64(kineticEnergy_);
+  out.f64(lastHalfKinetic_);
+}
+
+void Simulation::restoreState(checkpoint::ByteReader& in) {
+  in.tag("SIM1");
+  const std::size_t n = in.count(4 + 24 + 32);
+  // The broad-phase tree gets every body's box at the next rebuildPairs() (see the header),
+  // so its leaves only have to exist for no more bodies than there are now.
+  if (tree_.size() > static_cast<int>(n)) in.fail("restored into a simulation with more platelets");
+  const std::uint64_t templates = in.u64();
+  if (templates != static_cast<std::uint64_t>(library_.size())) {
+    in.fail("the checkpoint has " + std::to_string(templates) + " templates, the scenario " +
+            std::to_string(library_.size()));
+  }
+  dt_ = in.f64();
+  steps_ = in.i64();
+  Configuration c;
+  c.templateIds.resize(n);
+  c.positions.resize(n);
+  c.orientations.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    c.templateIds[i] = in.i32();
+    if (c.templateIds[i] < 0 || c.templateIds[i] >= library_.size()) {
+      in.fail("platelet " + std::to_string(i) + " has template " +
+              std::to_string(c.templateIds[i]));
+    }
+    c.positions[i] = in.vec3();
+    c.orientations[i] = in.quat();
+  }
+  c.box.lower = in.vec3();
+  c.box.upper = in.vec3();
+  config_ = std::move(c);
+  velocity_ = readVec3s(in, n, "velocities");
+  angularVelocity_ = readVec3s(in, n, "angular velocities");
+  angularMomentum_ = readVec3s(in, n, "angular momenta");
+  lastDisplacement_ = readVec3s(in, n, "last displacements");
+  lastRotation_ = readVec3s(in, n, "last rotations");
+  travel_ = readDoubles(in, n, "travel counters");
+  travelAtRebuild_ = readDoubles(in, n, "travel counters at the last rebuild");
+  scaledMass_ = readDoubles(in, n, "scaled masses");
+  scaledInertia_ = readDoubles(in, n, "scaled inertias");
+  wallHistory_.assign(n, {});
+  wallOut_.assign(n, {});
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int w = 0; w < 6; ++w) {
+      wallHistory_[i][static_cast<std::size_t>(w)].shearForce = in.vec3();
+      wallOut_[i][static_cast<std::size_t>(w)] = readWallForce(in);
+    }
+  }
+
+  in.tag("PAIR");
+  const int bodies = static_cast<int>(n);
+  pairs_.assign(in.count(8 + 4 + 32 + 72 + 25), PairRecord{});
+  for (PairRecord& r : pairs_) {
+    r.body1 = in.i32();
+    r.body2 = in.i32();
+    if (r.body1 < 0 || r.body2 <= r.body1 || r.body2 >= bodies) {
+      in.fail("a pair record (" + std::to_string(r.body1) + ", " + std::to_string(r.body2) +
+              ") does not fit " + std::to_string(n) + " platelets");
+    }
+    r.gjk.count = in.i32();
+    for (int k = 0; k < 4; ++k) {
+      r.gjk.idA[static_cast<std::size_t>(k)] = static_cast<std::int16_t>(in.i32());
+      r.gjk.idB[static_cast<std::size_t>(k)] = static_cast<std::int16_t>(in.i32());
+    }
+    r.history.shearForce = in.vec3();
+    r.history.rollingMoment = in.vec3();
+    r.history.normal = in.vec3();
+    r.distance = in.f64();
+    r.travel1 = in.f64();
+    r.travel2 = in.f64();
+    r.known = in.boolean();
+  }
+  pairOut_.assign(in.count(3 + 40 + 72), PairResult{});
+  if (pairOut_.size() != pairs_.size()) in.fail("pair results do not match the pair records");
+  for (PairResult& r : pairOut_) {
+    r.evaluated = in.boolean();
+    r.interacting = in.boolean();
+    r.contact = in.boolean();
+    r.theta = in.f64();
+    r.distanceBound = in.f64();
+    r.stiffness = in.f64();
+    r.overlap = in.f64();
+    r.forceMagnitude = in.f64();
+    r.force1 = in.vec3();
+    r.torque1 = in.vec3();
+    r.torque2 = in.vec3();
+  }
+  bodyPairStart_ = readInts(in);
+  bodyPairs_ = readInts(in);
+  needRebuild_ = in.boolean();
+  // The CSR lists must index the pairs (unless a rebuild replaces them before any use).
+  if (!needRebuild_) {
+    if (bodyPairStart_.size() != n + 1 || bodyPairStart_.front() != 0 ||
+        bodyPairStart_.back() != static_cast<int>(bodyPairs_.size()) ||
+        bodyPairs_.size() != 2 * pairs_.size()) {
+      in.fail("the per-body pair lists do not match the pair records");
+    }
+    for (const int entry : bodyPairs_) {
+      if (entry < 0 || static_cast<std::size_t>(entry >> 1) >= pairs_.size())
+        in.fail("a per-body pair list entry is out of range");
+    }
+  }
+
+  in.tag("STAT");
+  StepStats& st = stats_;
+  st = StepStats{};
+  st.meanForceRatio = in.f64();
+  st.maxForceRatio = in.f64();
+  st.maxRatioBody = in.i32();
+  st.maxDisplacement = in.f64();
+  st.everyBodyInteracts = in.boolean();
+  st.isolatedBodies = in.i32();
+  st.kineticEnergy = in.f64();
+  st.inertiaRatio = in.f64();
+  st.maxInertiaRatio = in.f64();
+  for (double& f : st.wallForce) f = in.f64();
+  st.topWallStiffness = in.f64();
+  st.topWallClearance = in.f64();
+  st.highestPoint = in.f64();
+  st.candidatePairs = in.i32();
+  st.evaluatedPairs = in.i32();
+  st.interactingPairs = in.i32();
+  st.contactPairs = in.i32();
+  st.rebuilt = in.boolean();
+  kineticEnergy_ = in.f64();
+  lastHalfKinetic_ = in.f64();
+  // The broad-phase tree gets every body's box at the next rebuildPairs() (see the header),
+  // so its leaves only have to exist for no more bodies than there are now.
 }
 
 }  // namespace claydem::engine

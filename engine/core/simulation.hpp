@@ -37,6 +37,11 @@
 
 namespace claydem::engine {
 
+namespace checkpoint {
+class ByteWriter;
+class ByteReader;
+}  // namespace checkpoint
+
 struct SimulationParams {
   physics::MediumParams medium;
   physics::InteractionParams interaction;
@@ -117,6 +122,15 @@ class Simulation {
   const std::vector<PairRecord>& pairRecords() const { return pairs_; }
   const std::vector<PairResult>& pairResults() const { return pairOut_; }
 
+  // Guards (engine/core/guards.cpp)
+  // Read-only views of the body velocities and of the last step's wall contacts, per body
+  // and wall (xmin, xmax, ymin, ymax, zmin, zmax; all default when walls are off).
+  const std::vector<Vec3>& velocities() const { return velocity_; }
+  const std::vector<Vec3>& angularVelocities() const { return angularVelocity_; }
+  const std::vector<std::array<physics::WallContactForce, 6>>& wallContacts() const {
+    return wallOut_;
+  }
+
   // Dynamic-mode invariants (true masses).
   Vec3 linearMomentum() const;
   Vec3 angularMomentum() const;  // about the origin
@@ -132,6 +146,24 @@ class Simulation {
   void setTopWall(double z) { config_.box.upper.z() = z; }
   // Highest point of any platelet [nm].
   double highestPoint() const;
+
+  // Checkpoints (docs/checkpoints.md): the complete dynamic state, doubles as their exact
+  // bits, so that a restored simulation continues bit for bit. Saved: the configuration and
+  // box (the moved top wall included), dt and the step count, every per-body array of the
+  // integrator (velocities, angular momenta, last displacements and rotations, travel
+  // counters, scaled inertia, wall contact histories and outputs), the pair records (pair
+  // list, contact histories, GJK warm-start simplices, last distances and travel counters),
+  // the last step's pair results and statistics (the servo and the records read them), the
+  // CSR lists, the rebuild flag and the kinetic-energy bookkeeping. Not saved: the AABB
+  // tree. It is read only inside rebuildPairs(), which first sets every leaf's box, and
+  // overlappingPairs() returns the pairs of intersecting boxes sorted by (i, j), so the
+  // pair list does not depend on the tree's shape (checkpoint_simulation_test checks a
+  // restored run against an uninterrupted one across rebuilds).
+  // restoreState() needs a Simulation built from the same templates and parameters (any
+  // initial configuration, e.g. an empty one) and throws checkpoint::CheckpointError on a
+  // payload that does not fit them.
+  void saveState(checkpoint::ByteWriter& out) const;
+  void restoreState(checkpoint::ByteReader& in);
 
  private:
   void rebuildPairs();

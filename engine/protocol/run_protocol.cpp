@@ -1,3 +1,9 @@
+// The protocol as a resumable state machine (docs/checkpoints.md). Every loop below runs one
+// step per iteration and ends the iteration at a *step boundary*, where the protocol's
+// position (ProtocolState), the recorder and the simulation together hold everything the
+// next iteration reads. Checkpoints, in-memory guard snapshots and stop requests are all
+// handled there (Run::betweenSteps), so a resumed run re-enters the same loop at the same
+// iteration with the same data.
 #include "engine/protocol/run_protocol.hpp"
 
 #include <omp.h>
@@ -5,9 +11,15 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/checkpoint/checkpoint.hpp"
+#include "engine/checkpoint/checksum.hpp"
+#include "engine/core/guards.hpp"
 #include "engine/core/simulation.hpp"
 #include "engine/output/atomic_file.hpp"
 #include "engine/output/state_files.hpp"
@@ -19,6 +31,10 @@
 namespace claydem::engine {
 namespace {
 
+namespace fs = std::filesystem;
+using checkpoint::ByteReader;
+using checkpoint::ByteWriter;
+using checkpoint::CheckpointError;
 using Clock = std::chrono::steady_clock;
 constexpr double kKiloPascal = 1e3 * units::kPascal;  // 1 kPa in MPa
 
@@ -79,243 +95,768 @@ SimulationParams simulationParams(const ScenarioConfig& config) {
 
 std::string jsonNumber(double x) { return std::isfinite(x) ? formatNumber(x) : "null"; }
 
-}  // namespace
+std::string hex64(std::uint64_t v) {
+  char buffer[24];
+  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(v));
+  return buffer;
+}
 
-RunOutcome runScenario(const ScenarioConfig& config, const RunOptions& options) {
-  if (options.threads > 0) omp_set_num_threads(options.threads);
-  const Clock::time_point start = Clock::now();
-  RunOutcome outcome;
+std::string utcNow() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buffer[32];
+  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buffer;
+}
 
+enum class Stage : std::uint8_t { Sedimentation = 0, Compression = 1, Finished = 2 };
+
+const char* stageName(Stage s) {
+  switch (s) {
+    case Stage::Sedimentation:
+      return "sedimentation";
+    case Stage::Compression:
+      return "compression";
+    case Stage::Finished:
+      return "finished";
+  }
+  return "unknown";
+}
+
+// The protocol's position between two steps. Wall-clock fields hold the seconds of the
+// sessions before the current one (a resumed run adds its own).
+struct ProtocolState {
+  Stage stage = Stage::Sedimentation;
+  double eInitial = 0;
+  // Sedimentation.
+  long long sedSteps = 0;
+  bool settled = false;
+  bool sedimentationDone = false;  // the stage's loop has ended (its record may be pending)
+  double voidRatioAfterSedimentation = 0;
+  // Compression.
+  bool compressionStarted = false;  // the top wall has been placed above the bed
+  double h0 = 0;                    // box height at the start [nm] (strain control)
+  long long level = 0;              // stress control: the level being relaxed
+  long long levelSteps = 0;         // steps done at that level
+  bool levelDone = false;           // its loop has ended (its record is pending)
+  bool levelConverged = false;
+  long long compSteps = 0;
+  int levelsConverged = 0;
+  std::vector<std::string> levelJson;  // summary.json entries of the finished levels
+  double nextRecord = 0;               // strain control: strain of the next record
+  int strainIndex = 0;
+  // Wall-clock seconds of earlier sessions.
+  double wallTotal = 0, wallSed = 0, wallComp = 0, wallLevel = 0;
+
+  void save(ByteWriter& out) const {
+    out.tag("PROT");
+    out.u8(static_cast<std::uint8_t>(stage));
+    out.f64(eInitial);
+    out.i64(sedSteps);
+    out.boolean(settled);
+    out.boolean(sedimentationDone);
+    out.f64(voidRatioAfterSedimentation);
+    out.boolean(compressionStarted);
+    out.f64(h0);
+    out.i64(level);
+    out.i64(levelSteps);
+    out.boolean(levelDone);
+    out.boolean(levelConverged);
+    out.i64(compSteps);
+    out.i32(levelsConverged);
+    out.u64(levelJson.size());
+    for (const std::string& s : levelJson) out.string(s);
+    out.f64(nextRecord);
+    out.i32(strainIndex);
+    out.f64(wallTotal);
+    out.f64(wallSed);
+    out.f64(wallComp);
+    out.f64(wallLevel);
+  }
+
+  void restore(ByteReader& in) {
+    in.tag("PROT");
+    const std::uint8_t s = in.u8();
+    if (s > 2) in.fail("unknown stage " + std::to_string(s));
+    stage = static_cast<Stage>(s);
+    eInitial = in.f64();
+    sedSteps = in.i64();
+    settled = in.boolean();
+    sedimentationDone = in.boolean();
+    voidRatioAfterSedimentation = in.f64();
+    compressionStarted = in.boolean();
+    h0 = in.f64();
+    level = in.i64();
+    levelSteps = in.i64();
+    levelDone = in.boolean();
+    levelConverged = in.boolean();
+    compSteps = in.i64();
+    levelsConverged = in.i32();
+    levelJson.assign(in.count(8), std::string());
+    for (std::string& j : levelJson) j = in.string();
+    nextRecord = in.f64();
+    strainIndex = in.i32();
+    wallTotal = in.f64();
+    wallSed = in.f64();
+    wallComp = in.f64();
+    wallLevel = in.f64();
+  }
+};
+
+// How a run stops early (caught in Run::execute).
+struct StopRun {
+  RunEnd end;
+  std::string message;
+};
+
+class Run {
+ public:
+  Run(const ScenarioConfig& config, const RunOptions& options)
+      : config_(config),
+        options_(options),
+        dir_(options.outDir),
+        progress_(options.progress, config.output.logInterval),
+        fingerprint_(scenarioFingerprint(config)) {}
+
+  RunOutcome execute();
+
+ private:
+  // Setup.
+  std::vector<geometry::Prism> templates() const;
+  void makeSimulation(Configuration initial, const std::vector<geometry::Prism>& templates);
+  void startFresh();
+  bool resume();  // false: the run had finished already
+
+  // Stages.
+  void sedimentation();
+  void compressionStress();
+  void compressionStrain();
+  void finish();
+
+  // One step with the guards, and the step boundary.
+  void step(double topWallStep);
+  void betweenSteps();
+
+  // Checkpoints.
+  std::string meta(const std::string& reason) const;
+  std::string payload() const;
+  void takeSnapshot(const std::string& reason);
+  void writeSnapshot();
+  void checkpointNow(const std::string& reason);
+  bool checkpointsOn() const { return config_.checkpoint.enabled; }
+  std::string resumeHint() const { return "claydem run --resume " + dir_; }
+
+  // Wall clock.
+  double totalWall() const { return state_.wallTotal + seconds(sessionStart_); }
+  double sedWall() const {
+    return state_.wallSed + (state_.stage == Stage::Sedimentation ? seconds(stageClock_) : 0.0);
+  }
+  double compWall() const {
+    return state_.wallComp + (state_.stage == Stage::Compression ? seconds(stageClock_) : 0.0);
+  }
+  double levelWall() const { return state_.wallLevel + seconds(levelClock_); }
+  ProtocolState stateWithWallTimes() const {
+    ProtocolState s = state_;
+    s.wallTotal = totalWall();
+    s.wallSed = sedWall();
+    s.wallComp = compWall();
+    s.wallLevel = levelWall();
+    return s;
+  }
+
+  const ScenarioConfig& config_;
+  const RunOptions& options_;
+  std::string dir_;
+  Progress progress_;
+  std::uint64_t fingerprint_;
+  ProtocolState state_;
+  std::unique_ptr<Simulation> sim_;
+  std::unique_ptr<RunRecorder> recorder_;
+
+  // Session-local (never saved: they do not change the results).
+  Clock::time_point sessionStart_ = Clock::now();
+  Clock::time_point stageClock_ = Clock::now();
+  Clock::time_point levelClock_ = Clock::now();
+  Clock::time_point lastCheckpointClock_ = Clock::now();
+  long long lastCheckpointStep_ = 0;
+  long long sessionSteps_ = 0;
+  // The last state at which the guards passed, as checkpoint meta and payload; written as
+  // the checkpoint when a guard trips unless it is already the latest on disk.
+  std::string snapshotMeta_, snapshotPayload_;
+  long long snapshotStep_ = -1, writtenStep_ = -1;
+  bool writtenIsSnapshot_ = false;
+};
+
+std::vector<geometry::Prism> Run::templates() const {
   // The nine templates of paper 2.4 at the configured area and thickness.
   geometry::TemplateSpec spec;
-  spec.area = config.platelets.area;
-  spec.thickness = config.platelets.thickness;
-  std::vector<geometry::Prism> templates = geometry::paperTemplates(spec);
+  spec.area = config_.platelets.area;
+  spec.thickness = config_.platelets.thickness;
+  return geometry::paperTemplates(spec);
+}
 
+void Run::makeSimulation(Configuration initial, const std::vector<geometry::Prism>& templates) {
+  sim_ = std::make_unique<Simulation>(templates, std::move(initial), simulationParams(config_));
+  recorder_ = std::make_unique<RunRecorder>(dir_, config_.output.states, config_.output.paraview);
+}
+
+void Run::startFresh() {
+  const std::vector<geometry::Prism> prisms = templates();
   GenerationParams gen;
-  gen.count = config.platelets.count;
-  gen.voidRatio = config.box.initialVoidRatio;
-  gen.lateralSize = config.box.lateralSize;
-  gen.seed = config.box.seed;
-  gen.minGap = config.box.minInitialGap;
-  Result<Configuration> cloud = generateAssembly(templates, gen);
+  gen.count = config_.platelets.count;
+  gen.voidRatio = config_.box.initialVoidRatio;
+  gen.lateralSize = config_.box.lateralSize;
+  gen.seed = config_.box.seed;
+  gen.minGap = config_.box.minInitialGap;
+  Result<Configuration> cloud = generateAssembly(prisms, gen);
   if (!cloud) throw std::runtime_error("generation: " + cloud.error());
 
-  ensureDirectory(options.outDir);
+  ensureDirectory(dir_);
+  // A fresh run in a folder that held another one (--force): its checkpoints and summary
+  // must not survive, or a later --resume would continue the old run.
+  for (const char* name : {checkpoint::kLatestName, checkpoint::kPreviousName, "summary.json"}) {
+    std::error_code ec;
+    fs::remove(dir_ + "/" + name, ec);
+    if (ec) throw OutputError("cannot remove " + dir_ + "/" + name + ": " + ec.message());
+  }
   {
     YAML::Emitter emitter;
-    emitter << describeScenario(config);
-    writeFileAtomically(options.outDir + "/resolved.yaml", std::string(emitter.c_str()) + "\n");
+    emitter << describeScenario(config_);
+    writeFileAtomically(dir_ + "/resolved.yaml", std::string(emitter.c_str()) + "\n");
   }
-  writeFileAtomically(options.outDir + "/templates.json", templatesJson(templates));
+  writeFileAtomically(dir_ + "/templates.json", templatesJson(prisms));
+  makeSimulation(std::move(cloud).value(), prisms);
+  std::ostringstream msg;
+  msg << "claydem: " << config_.name << ": " << sim_->configuration().size() << " platelets, box "
+      << sim_->box().size().transpose() / units::kMicrometre
+      << " um, e = " << voidRatio(sim_->library().prisms(), sim_->configuration())
+      << ", dt = " << sim_->timeStep() << " ns, " << omp_get_max_threads() << " threads";
+  progress_.message(msg.str());
 
-  Simulation sim(templates, std::move(cloud).value(), simulationParams(config));
-  RunRecorder recorder(options.outDir, config.output.states, config.output.paraview);
-  Progress progress(options.progress, config.output.logInterval);
-  const double eInitial = voidRatio(sim.library().prisms(), sim.configuration());
-  {
-    std::ostringstream msg;
-    msg << "claydem: " << config.name << ": " << sim.configuration().size() << " platelets, box "
-        << sim.box().size().transpose() / units::kMicrometre << " um, e = " << eInitial
-        << ", dt = " << sim.timeStep() << " ns, " << omp_get_max_threads() << " threads";
-    progress.message(msg.str());
+  state_.eInitial = voidRatio(sim_->library().prisms(), sim_->configuration());
+  Record initial = observe(*sim_, "sedimentation", "initial");
+  initial.wallTime = totalWall();
+  recorder_->record(*sim_, initial);
+  stageClock_ = Clock::now();
+  if (checkpointsOn()) checkpointNow("start");
+}
+
+// A checkpoint that cannot be read, with what to do about it.
+[[noreturn]] void refuse(const std::string& what, const std::string& dir) {
+  const std::string previous = dir + "/" + checkpoint::kPreviousName;
+  std::string hint;
+  try {
+    const checkpoint::CheckpointData prev = checkpoint::readCheckpoint(previous);
+    hint = "\nthe previous checkpoint " + previous + " is valid (stage " +
+           checkpoint::metaValue(prev.meta, "stage").value_or("?") + ", step " +
+           checkpoint::metaValue(prev.meta, "step").value_or("?") +
+           "); resume from it with: claydem run --resume " + dir + " --checkpoint " + previous;
+  } catch (const CheckpointError&) {
+    hint = "\nno valid previous checkpoint (" + previous +
+           "); the run cannot be resumed, start it again with --force";
   }
-  Record initial = observe(sim, "sedimentation", "initial");
-  initial.wallTime = seconds(start);
-  recorder.record(sim, initial);
+  throw CheckpointError(what + hint + "\nnothing was changed in " + dir);
+}
 
-  // Sedimentation (SPEC 10): settle under gravity until at rest.
-  const SedimentationConfig& sc = config.sedimentation;
-  const Clock::time_point sedStart = Clock::now();
-  long long sedSteps = 0;
-  for (; sedSteps < sc.maxSteps; ++sedSteps) {
-    sim.step();
-    const StepStats& st = sim.stats();
-    if ((sedSteps + 1) % sc.recordEvery == 0) {
-      char name[32];
-      std::snprintf(name, sizeof name, "sedimentation_%08lld", sim.stepCount());
-      Record r = observe(sim, "sedimentation", name);
-      r.wallTime = seconds(start);
-      recorder.record(sim, r);
-    }
-    if ((sedSteps + 1) % sc.checkEvery == 0) {
-      const double rate = static_cast<double>(sedSteps + 1) / seconds(sedStart);
-      progress.update("sedimentation", sim.stepCount(),
-                      voidRatio(sim.library().prisms(), sim.configuration()), 0.0, st.maxForceRatio,
-                      rate, static_cast<double>(sc.maxSteps - sedSteps) / rate);
-      if (atRest(st, sc)) {
-        outcome.settled = true;
-        ++sedSteps;
-        break;
+bool Run::resume() {
+  std::string path = options_.checkpointFile;
+  const std::string latest = dir_ + "/" + checkpoint::kLatestName;
+  const std::string previous = dir_ + "/" + checkpoint::kPreviousName;
+  std::error_code ec;
+  if (path.empty()) {
+    path = latest;
+    if (!fs::exists(latest, ec)) {
+      if (fs::exists(previous, ec)) {
+        // Only possible if a run died between the two renames of the rotation.
+        progress_.message("claydem: " + latest + " is missing; resuming from " + previous);
+        path = previous;
+      } else if (fs::exists(dir_ + "/summary.json", ec)) {
+        return false;  // finished, with checkpoints off
+      } else {
+        throw CheckpointError(dir_ + " holds no checkpoint (" + latest +
+                              "): nothing to resume; start the run again with --force");
       }
     }
   }
-  const double sedTime = seconds(sedStart);
-  Record settled = observe(sim, "sedimentation", "sedimentation");
-  settled.converged = outcome.settled;
-  settled.wallTime = seconds(start);
-  recorder.record(sim, settled);
-  outcome.voidRatioAfterSedimentation = settled.bedVoidRatio;
-  {
-    std::ostringstream msg;
-    msg << "sedimentation " << (outcome.settled ? "at rest" : "stopped at max_steps, NOT at rest")
-        << " after " << sedSteps << " steps (" << sedTime
-        << " s): e of the bed = " << settled.bedVoidRatio << ", C_N = " << settled.coordination.cn
-        << ", mean ratio " << settled.meanForceRatio << ", max ratio " << settled.maxForceRatio
-        << ", isolated " << sim.stats().isolatedBodies;
-    progress.message(msg.str());
+  checkpoint::CheckpointData data;
+  try {
+    data = checkpoint::readCheckpoint(path);
+  } catch (const CheckpointError& e) {
+    if (path == latest) refuse(std::string("cannot resume: ") + e.what(), dir_);
+    throw CheckpointError(std::string("cannot resume: ") + e.what() + "\nnothing was changed in " +
+                          dir_);
+  }
+  const std::string stored = checkpoint::metaValue(data.meta, "fingerprint").value_or("?");
+  if (stored != hex64(fingerprint_)) {
+    throw CheckpointError("cannot resume: " + path + " belongs to another scenario (fingerprint " +
+                          stored + ", this scenario's " + hex64(fingerprint_) +
+                          "); resume with the run's own scenario: claydem run --resume " + dir_ +
+                          " (reads " + dir_ + "/resolved.yaml)\nnothing was changed in " + dir_);
+  }
+  if (fs::exists(dir_ + "/summary.json", ec) ||
+      checkpoint::metaValue(data.meta, "stage") == std::string("finished")) {
+    return false;
   }
 
-  // One-dimensional compression (SPEC 10).
-  const CompressionConfig& cc = config.compression;
-  const Clock::time_point compStart = Clock::now();
-  long long compSteps = 0;
-  const double dm = config.interaction.mechanicalGap;
-  const double wallCap = config.integrator.nearStepFraction * dm;
-  std::vector<std::string> levelJson;
-  if (cc.enabled) {
-    // The top wall starts just above the bed.
-    sim.setTopWall(sim.highestPoint() + dm + config.integrator.freeStep);
-    const double area = sim.box().crossSection();
-    auto wallStep = [&](double target) {
-      const StepStats& st = sim.stats();
-      const double pTop = st.wallForce[5] / area;
-      if (st.topWallStiffness <= 0) {
-        // Not touching yet: approach at most half the remaining gap per step.
-        return -std::clamp(0.5 * (st.topWallClearance - dm), wallCap, config.integrator.freeStep);
-      }
-      // Servo (docs/engine.md): full speed outside a band of servo_gain^-1 * 10 % of the
-      // target, proportional inside it.
-      const double band = 0.1 * target / cc.servoGain;
-      const double error = (target - pTop) / band;
-      return -wallCap * std::clamp(error, -1.0, 1.0);
-    };
+  // The state: protocol, recorder, simulation (a Simulation built from the same templates and
+  // parameters, its dynamic state replaced by the checkpoint's).
+  ByteReader in(data.payload, path);
+  in.tag("CLAY");
+  if (in.u64() != fingerprint_) in.fail("the payload's fingerprint differs from the header's");
+  ProtocolState restored;
+  restored.restore(in);
+  const std::vector<geometry::Prism> prisms = templates();
+  auto sim = std::make_unique<Simulation>(prisms, Configuration{}, simulationParams(config_));
+  auto recorder =
+      std::make_unique<RunRecorder>(dir_, config_.output.states, config_.output.paraview);
+  recorder->restore(in);
+  sim->restoreState(in);
+  in.expectEnd();
+  state_ = std::move(restored);
+  sim_ = std::move(sim);
+  recorder_ = std::move(recorder);
 
-    if (cc.control == CompressionControl::Stress) {
-      outcome.levels = static_cast<int>(cc.levels.size());
-      for (std::size_t level = 0; level < cc.levels.size(); ++level) {
-        const double target = cc.levels[level];
-        bool converged = false;
-        long long steps = 0;
-        const Clock::time_point levelStart = Clock::now();
-        for (; steps < cc.maxStepsPerLevel; ++steps) {
-          sim.step(steps == 0 ? 0.0 : wallStep(target));
-          ++compSteps;
-          const StepStats& st = sim.stats();
-          if ((steps + 1) % sc.checkEvery == 0) {
-            const double pTop = st.wallForce[5] / area;
-            const double rate = static_cast<double>(compSteps) / seconds(compStart);
-            const double done = static_cast<double>(level) + 0.5;
-            const double eta =
-                seconds(compStart) / done * (static_cast<double>(cc.levels.size()) - done);
-            progress.update(levelName(static_cast<int>(level), target), sim.stepCount(),
-                            voidRatio(sim.library().prisms(), sim.configuration()),
-                            pTop / kKiloPascal, st.maxForceRatio, rate, eta);
-            if (std::abs(pTop - target) < cc.stressTolerance * target &&
-                st.meanForceRatio < sc.meanForceRatio && st.maxForceRatio < sc.maxForceRatio &&
-                st.maxDisplacement < sc.restStep) {
-              converged = true;
-              ++steps;
-              break;
-            }
-          }
-        }
-        Record r = observe(sim, "compression", levelName(static_cast<int>(level), target));
-        r.targetPressure = target;
-        r.converged = converged;
-        r.wallTime = seconds(start);
-        recorder.record(sim, r);
-        outcome.levelsConverged += converged ? 1 : 0;
-        std::ostringstream msg;
-        msg << "level " << level + 1 << "/" << cc.levels.size() << " " << target / kKiloPascal
-            << " kPa " << (converged ? "in equilibrium" : "NOT converged (max_steps_per_level)")
-            << " after " << steps << " steps (" << seconds(levelStart)
-            << " s): p_top = " << r.pTop / kKiloPascal << " kPa, e = " << r.voidRatio
-            << ", C_N = " << r.coordination.cn << ", I_F = " << r.fabricIndex;
-        progress.message(msg.str());
-        std::ostringstream js;
-        js << "{\"target_kPa\": " << jsonNumber(target / kKiloPascal)
-           << ", \"p_kPa\": " << jsonNumber(r.pTop / kKiloPascal)
-           << ", \"e\": " << jsonNumber(r.voidRatio)
-           << ", \"converged\": " << (converged ? "true" : "false") << ", \"steps\": " << steps
-           << "}";
-        levelJson.push_back(js.str());
+  // A corrupt latest checkpoint (when resuming from another file) is moved aside rather than
+  // rotated into checkpoint.prev.bin, where it would replace a valid one.
+  if (path != latest && fs::exists(latest, ec)) {
+    bool valid = true;
+    try {
+      checkpoint::readCheckpoint(latest);
+    } catch (const CheckpointError&) {
+      valid = false;
+    }
+    if (!valid) {
+      const std::string aside = dir_ + "/checkpoint.corrupt.bin";
+      if (std::rename(latest.c_str(), aside.c_str()) != 0) {
+        throw OutputError("cannot rename " + latest + " to " + aside);
       }
+      progress_.message("claydem: moved the corrupt " + latest + " to " + aside);
+    }
+  }
+  // Temporary files of a run killed while writing ("NAME.tmp.PID").
+  for (const std::string& folder : {dir_, dir_ + "/states"}) {
+    if (!fs::is_directory(folder, ec)) continue;
+    for (const auto& entry : fs::directory_iterator(folder, ec)) {
+      if (entry.is_regular_file(ec) && isTemporaryName(entry.path().filename().string()))
+        fs::remove(entry.path(), ec);
+    }
+  }
+
+  snapshotMeta_ = data.meta;
+  snapshotPayload_ = data.payload;
+  snapshotStep_ = sim_->stepCount();
+  writtenStep_ = path == latest ? snapshotStep_ : -1;
+  writtenIsSnapshot_ = path == latest;
+  lastCheckpointStep_ = sim_->stepCount();
+  std::ostringstream msg;
+  msg << "claydem: " << config_.name << ": resumed from " << path << " at step "
+      << sim_->stepCount() << " (" << checkpoint::metaValue(data.meta, "stage").value_or("?")
+      << ", " << checkpoint::metaValue(data.meta, "level").value_or("-") << "), "
+      << sim_->configuration().size() << " platelets, " << omp_get_max_threads() << " threads";
+  progress_.message(msg.str());
+  return true;
+}
+
+void Run::step(double topWallStep) {
+  sim_->step(topWallStep);
+  ++sessionSteps_;
+  if (!config_.guards.enabled) return;
+  const std::optional<GuardViolation> violation = checkGuards(*sim_, config_.guards);
+  if (!violation) return;
+  std::string message = "guard: " + violation->message;
+  if (checkpointsOn() && snapshotStep_ >= 0) {
+    writeSnapshot();
+    message += "\nthe last good state (step " + std::to_string(snapshotStep_) +
+               ", the guards passed) is the checkpoint " + dir_ + "/" + checkpoint::kLatestName +
+               "; the records written so far are valid. Resuming with the same scenario "
+               "repeats the violation; to go on anyway, relax its guards: section (not part of "
+               "the scenario's fingerprint) and run: claydem run SCENARIO.yaml --out " +
+               dir_ + " --resume";
+  }
+  throw StopRun{RunEnd::GuardViolation, message};
+}
+
+void Run::betweenSteps() {
+  if (options_.stopRequested != nullptr && *options_.stopRequested != 0) {
+    if (checkpointsOn()) {
+      checkpointNow("interrupted");
+      throw StopRun{RunEnd::Interrupted,
+                    "interrupted at step " + std::to_string(sim_->stepCount()) + " (" +
+                        stageName(state_.stage) + "); checkpoint written to " + dir_ + "/" +
+                        checkpoint::kLatestName + "; resume with: " + resumeHint()};
+    }
+    throw StopRun{RunEnd::Interrupted, "interrupted at step " + std::to_string(sim_->stepCount()) +
+                                           "; checkpoints are off (checkpoint: none), so the run "
+                                           "cannot be resumed"};
+  }
+  if (!checkpointsOn()) return;
+  const CheckpointConfig& cc = config_.checkpoint;
+  const long long steps = sim_->stepCount();
+  const bool byStep = cc.everySteps > 0 && steps - lastCheckpointStep_ >= cc.everySteps;
+  const bool byTime = cc.everyWallTime > 0 && seconds(lastCheckpointClock_) >= cc.everyWallTime;
+  if (byStep || byTime) {
+    checkpointNow("periodic");
+    return;
+  }
+  if (config_.guards.enabled && steps % config_.sedimentation.checkEvery == 0) {
+    takeSnapshot("last good state");
+  }
+}
+
+std::string Run::meta(const std::string& reason) const {
+  std::ostringstream m;
+  m << "claydem checkpoint\n"
+    << "scenario: " << config_.name << "\n"
+    << "fingerprint: " << hex64(fingerprint_) << "\n"
+    << "stage: " << stageName(state_.stage) << "\n";
+  const CompressionConfig& cc = config_.compression;
+  if (state_.stage == Stage::Compression && cc.control == CompressionControl::Stress) {
+    const long long n = static_cast<long long>(cc.levels.size());
+    if (state_.level < n) {
+      m << "level: " << state_.level + 1 << " of " << n << " ("
+        << formatNumber(cc.levels[static_cast<std::size_t>(state_.level)] / kKiloPascal)
+        << " kPa), step " << state_.levelSteps << " of the level\n";
     } else {
-      // Strain control: the top wall moves down at a constant rate; a state is recorded every
-      // record_strain of vertical strain.
-      const double h0 = sim.box().height();
-      double nextRecord = cc.recordStrain;
-      int index = 0;
-      for (;;) {
-        const double strain = (h0 - sim.box().height()) / h0;
-        const StepStats& st = sim.stats();
-        const double pTop = st.wallForce[5] / area;
-        if (strain >= cc.finalStrain || (cc.finalStress > 0 && pTop >= cc.finalStress)) break;
-        if (compSteps >= cc.maxStepsPerLevel * 100) break;
-        sim.step(compSteps == 0 ? 0.0 : -cc.strainPerStep * h0);
-        ++compSteps;
-        if (strain >= nextRecord) {
-          nextRecord += cc.recordStrain;
-          char name[64];
-          std::snprintf(name, sizeof name, "compression_%03d_strain%.3f", index++, strain);
-          Record r = observe(sim, "compression", name);
-          r.wallTime = seconds(start);
-          recorder.record(sim, r);
-        }
-        if (compSteps % sc.checkEvery == 0) {
-          const double rate = static_cast<double>(compSteps) / seconds(compStart);
-          progress.update("compression", sim.stepCount(),
-                          voidRatio(sim.library().prisms(), sim.configuration()),
-                          pTop / kKiloPascal, st.maxForceRatio, rate,
-                          (cc.finalStrain - strain) / (cc.strainPerStep * rate));
-        }
+      m << "level: all " << n << " done\n";
+    }
+  } else if (state_.stage == Stage::Compression) {
+    m << "level: strain control, " << state_.compSteps << " steps\n";
+  } else if (state_.stage == Stage::Sedimentation) {
+    m << "level: -, step " << state_.sedSteps << " of sedimentation\n";
+  } else {
+    m << "level: -\n";
+  }
+  m << "step: " << sim_->stepCount() << "\n"
+    << "reason: " << reason << "\n";
+  return m.str();
+}
+
+std::string Run::payload() const {
+  ByteWriter out;
+  out.reserve(snapshotPayload_.size() + snapshotPayload_.size() / 8);  // one allocation
+  out.tag("CLAY");
+  out.u64(fingerprint_);
+  stateWithWallTimes().save(out);
+  recorder_->save(out);
+  sim_->saveState(out);
+  return out.take();
+}
+
+void Run::takeSnapshot(const std::string& reason) {
+  snapshotMeta_ = meta(reason);
+  snapshotPayload_ = payload();
+  snapshotStep_ = sim_->stepCount();
+  writtenIsSnapshot_ = false;
+}
+
+void Run::writeSnapshot() {
+  if (writtenIsSnapshot_ && writtenStep_ == snapshotStep_) return;
+  checkpoint::writeCheckpoint(dir_, snapshotMeta_ + "written: " + utcNow() + "\n",
+                              snapshotPayload_);
+  writtenStep_ = snapshotStep_;
+  writtenIsSnapshot_ = true;
+}
+
+void Run::checkpointNow(const std::string& reason) {
+  takeSnapshot(reason);
+  writeSnapshot();
+  lastCheckpointStep_ = sim_->stepCount();
+  lastCheckpointClock_ = Clock::now();
+}
+
+void Run::sedimentation() {
+  // Settle under gravity until at rest (SPEC 10).
+  const SedimentationConfig& sc = config_.sedimentation;
+  const Clock::time_point sessionStart = Clock::now();
+  const long long firstStep = state_.sedSteps;
+  while (!state_.sedimentationDone) {
+    if (state_.sedSteps >= sc.maxSteps) {
+      state_.sedimentationDone = true;
+      break;
+    }
+    step(0.0);
+    ++state_.sedSteps;
+    const StepStats& st = sim_->stats();
+    if (state_.sedSteps % sc.recordEvery == 0) {
+      char name[32];
+      std::snprintf(name, sizeof name, "sedimentation_%08lld", sim_->stepCount());
+      Record r = observe(*sim_, "sedimentation", name);
+      r.wallTime = totalWall();
+      recorder_->record(*sim_, r);
+    }
+    if (state_.sedSteps % sc.checkEvery == 0) {
+      const double rate = static_cast<double>(state_.sedSteps - firstStep) / seconds(sessionStart);
+      progress_.update("sedimentation", sim_->stepCount(),
+                       voidRatio(sim_->library().prisms(), sim_->configuration()), 0.0,
+                       st.maxForceRatio, rate,
+                       static_cast<double>(sc.maxSteps - state_.sedSteps) / rate);
+      if (atRest(st, sc)) {
+        state_.settled = true;
+        state_.sedimentationDone = true;
       }
     }
+    betweenSteps();
   }
-  const double compTime = seconds(compStart);
 
-  // summary.json
+  Record settled = observe(*sim_, "sedimentation", "sedimentation");
+  settled.converged = state_.settled;
+  settled.wallTime = totalWall();
+  recorder_->record(*sim_, settled);
+  state_.voidRatioAfterSedimentation = settled.bedVoidRatio;
+  std::ostringstream msg;
+  msg << "sedimentation " << (state_.settled ? "at rest" : "stopped at max_steps, NOT at rest")
+      << " after " << state_.sedSteps << " steps (" << sedWall()
+      << " s): e of the bed = " << settled.bedVoidRatio << ", C_N = " << settled.coordination.cn
+      << ", mean ratio " << settled.meanForceRatio << ", max ratio " << settled.maxForceRatio
+      << ", isolated " << sim_->stats().isolatedBodies;
+  progress_.message(msg.str());
+
+  state_.wallSed = sedWall();
+  state_.stage = Stage::Compression;
+  stageClock_ = Clock::now();
+  levelClock_ = Clock::now();
+  state_.wallLevel = 0;
+  if (checkpointsOn()) checkpointNow("end of sedimentation");
+}
+
+void Run::compressionStress() {
+  const CompressionConfig& cc = config_.compression;
+  const double dm = config_.interaction.mechanicalGap;
+  const double wallCap = config_.integrator.nearStepFraction * dm;
+  const double area = sim_->box().crossSection();
+  const SedimentationConfig& sc = config_.sedimentation;
+  auto wallStep = [&](double target) {
+    const StepStats& st = sim_->stats();
+    const double pTop = st.wallForce[5] / area;
+    if (st.topWallStiffness <= 0) {
+      // Not touching yet: approach by half the remaining gap per step, at least 0.01 d_m
+      // (so the approach ends), at most free_step. The first contact then overlaps by
+      // < 0.01 d_m: a stiff contact (600 N/m) that took a full capped step into the bed
+      // started the first level at ~40 times its 1 kPa target.
+      return -std::clamp(0.5 * st.topWallClearance, 0.01 * dm, config_.integrator.freeStep);
+    }
+    // Servo (docs/engine.md, as PFC's wall servo): the step that would correct
+    // servo_gain of the stress error if the top-wall contacts alone deformed,
+    // gain (target - p) A / k_top [MPa nm^2 / (pN/nm) = nm], capped at the in-contact step.
+    // k_top counts only the wall's own contacts, stiffer than the bed below them in series,
+    // so the step under-corrects and the servo cannot overshoot.
+    const double step = cc.servoGain * (target - pTop) * area / st.topWallStiffness;
+    return -std::clamp(step, -wallCap, wallCap);
+  };
+  const Clock::time_point sessionStart = Clock::now();
+  const long long firstStep = state_.compSteps;
+  const std::size_t levels = cc.levels.size();
+  while (static_cast<std::size_t>(state_.level) < levels) {
+    const std::size_t level = static_cast<std::size_t>(state_.level);
+    const double target = cc.levels[level];
+    if (!state_.levelDone) {
+      if (state_.levelSteps >= cc.maxStepsPerLevel) {
+        state_.levelDone = true;
+        continue;
+      }
+      step(state_.levelSteps == 0 ? 0.0 : wallStep(target));
+      ++state_.levelSteps;
+      ++state_.compSteps;
+      const StepStats& st = sim_->stats();
+      if (state_.levelSteps % sc.checkEvery == 0) {
+        const double pTop = st.wallForce[5] / area;
+        const double rate =
+            static_cast<double>(state_.compSteps - firstStep) / seconds(sessionStart);
+        const double done = static_cast<double>(level) + 0.5;
+        const double eta = compWall() / done * (static_cast<double>(levels) - done);
+        progress_.update(levelName(static_cast<int>(level), target), sim_->stepCount(),
+                         voidRatio(sim_->library().prisms(), sim_->configuration()),
+                         pTop / kKiloPascal, st.maxForceRatio, rate, eta);
+        if (std::abs(pTop - target) < cc.stressTolerance * target &&
+            st.meanForceRatio < sc.meanForceRatio && st.maxForceRatio < sc.maxForceRatio &&
+            st.maxDisplacement < sc.restStep) {
+          state_.levelConverged = true;
+          state_.levelDone = true;
+        }
+      }
+      betweenSteps();
+      continue;
+    }
+    const bool converged = state_.levelConverged;
+    Record r = observe(*sim_, "compression", levelName(static_cast<int>(level), target));
+    r.targetPressure = target;
+    r.converged = converged;
+    r.wallTime = totalWall();
+    recorder_->record(*sim_, r);
+    state_.levelsConverged += converged ? 1 : 0;
+    std::ostringstream msg;
+    msg << "level " << level + 1 << "/" << levels << " " << target / kKiloPascal << " kPa "
+        << (converged ? "in equilibrium" : "NOT converged (max_steps_per_level)") << " after "
+        << state_.levelSteps << " steps (" << levelWall() << " s): p_top = " << r.pTop / kKiloPascal
+        << " kPa, e = " << r.voidRatio << ", C_N = " << r.coordination.cn
+        << ", I_F = " << r.fabricIndex;
+    progress_.message(msg.str());
+    std::ostringstream js;
+    js << "{\"target_kPa\": " << jsonNumber(target / kKiloPascal)
+       << ", \"p_kPa\": " << jsonNumber(r.pTop / kKiloPascal)
+       << ", \"e\": " << jsonNumber(r.voidRatio)
+       << ", \"converged\": " << (converged ? "true" : "false")
+       << ", \"steps\": " << state_.levelSteps << "}";
+    state_.levelJson.push_back(js.str());
+    ++state_.level;
+    state_.levelSteps = 0;
+    state_.levelDone = false;
+    state_.levelConverged = false;
+    state_.wallLevel = 0;
+    levelClock_ = Clock::now();
+    if (checkpointsOn()) checkpointNow("end of level " + std::to_string(level + 1));
+  }
+}
+
+void Run::compressionStrain() {
+  // Strain control: the top wall moves down at a constant rate; a state is recorded every
+  // record_strain of vertical strain.
+  const CompressionConfig& cc = config_.compression;
+  const double area = sim_->box().crossSection();
+  const Clock::time_point sessionStart = Clock::now();
+  const long long firstStep = state_.compSteps;
+  const double h0 = state_.h0;
+  for (;;) {
+    const double strain = (h0 - sim_->box().height()) / h0;
+    const StepStats& st = sim_->stats();
+    const double pTop = st.wallForce[5] / area;
+    if (strain >= cc.finalStrain || (cc.finalStress > 0 && pTop >= cc.finalStress)) break;
+    if (state_.compSteps >= cc.maxStepsPerLevel * 100) break;
+    step(state_.compSteps == 0 ? 0.0 : -cc.strainPerStep * h0);
+    ++state_.compSteps;
+    if (strain >= state_.nextRecord) {
+      state_.nextRecord += cc.recordStrain;
+      char name[64];
+      std::snprintf(name, sizeof name, "compression_%03d_strain%.3f", state_.strainIndex++, strain);
+      Record r = observe(*sim_, "compression", name);
+      r.wallTime = totalWall();
+      recorder_->record(*sim_, r);
+    }
+    if (state_.compSteps % config_.sedimentation.checkEvery == 0) {
+      const double rate = static_cast<double>(state_.compSteps - firstStep) / seconds(sessionStart);
+      const StepStats& now = sim_->stats();
+      progress_.update("compression", sim_->stepCount(),
+                       voidRatio(sim_->library().prisms(), sim_->configuration()),
+                       now.wallForce[5] / area / kKiloPascal, now.maxForceRatio, rate,
+                       (cc.finalStrain - strain) / (cc.strainPerStep * rate));
+    }
+    betweenSteps();
+  }
+}
+
+void Run::finish() {
+  const double compTime = compWall();
+  state_.wallComp = compTime;
   std::vector<CurvePoint> curve;
-  for (const Record& r : recorder.compression()) {
+  for (const Record& r : recorder_->compression()) {
     curve.push_back({r.targetPressure > 0 ? r.targetPressure : r.pTop, r.voidRatio});
   }
-  const long long totalSteps = sim.stepCount();
-  const double totalTime = seconds(start);
+  const long long totalSteps = sim_->stepCount();
+  const double totalTime = totalWall();
   std::ostringstream js;
-  js << "{\n  \"name\": \"" << config.name << "\",\n"
-     << "  \"platelets\": " << sim.configuration().size() << ",\n"
+  js << "{\n  \"name\": \"" << config_.name << "\",\n"
+     << "  \"platelets\": " << sim_->configuration().size() << ",\n"
      << "  \"threads\": " << omp_get_max_threads() << ",\n"
-     << "  \"concentration_mol_per_L\": " << jsonNumber(sim.medium().concentrationMolPerLitre())
+     << "  \"concentration_mol_per_L\": " << jsonNumber(sim_->medium().concentrationMolPerLitre())
      << ",\n"
-     << "  \"e_initial\": " << jsonNumber(eInitial) << ",\n"
-     << "  \"e_sedimentation\": " << jsonNumber(outcome.voidRatioAfterSedimentation) << ",\n"
+     << "  \"e_initial\": " << jsonNumber(state_.eInitial) << ",\n"
+     << "  \"e_sedimentation\": " << jsonNumber(state_.voidRatioAfterSedimentation) << ",\n"
      << "  \"e_sedimentation_definition\": \"bed up to the highest platelet point\",\n"
      << "  \"e_first_level\": "
-     << jsonNumber(recorder.compression().empty() ? std::nan("")
-                                                  : recorder.compression().front().voidRatio)
+     << jsonNumber(recorder_->compression().empty() ? std::nan("")
+                                                    : recorder_->compression().front().voidRatio)
      << ",\n"
-     << "  \"sedimentation_at_rest\": " << (outcome.settled ? "true" : "false") << ",\n"
-     << "  \"sedimentation_steps\": " << sedSteps << ",\n"
-     << "  \"sedimentation_wall_time_s\": " << jsonNumber(sedTime) << ",\n"
-     << "  \"compression_steps\": " << compSteps << ",\n"
+     << "  \"sedimentation_at_rest\": " << (state_.settled ? "true" : "false") << ",\n"
+     << "  \"sedimentation_steps\": " << state_.sedSteps << ",\n"
+     << "  \"sedimentation_wall_time_s\": " << jsonNumber(state_.wallSed) << ",\n"
+     << "  \"compression_steps\": " << state_.compSteps << ",\n"
      << "  \"compression_wall_time_s\": " << jsonNumber(compTime) << ",\n"
-     << "  \"compression_levels_converged\": " << outcome.levelsConverged << ",\n"
+     << "  \"compression_levels_converged\": " << state_.levelsConverged << ",\n"
      << "  \"compression_index_Cc\": " << jsonNumber(compressionIndex(curve)) << ",\n"
-     << "  \"time_step_s\": " << jsonNumber(sim.timeStep() / units::kSecond) << ",\n"
+     << "  \"time_step_s\": " << jsonNumber(sim_->timeStep() / units::kSecond) << ",\n"
      << "  \"steps\": " << totalSteps << ",\n"
      << "  \"wall_time_s\": " << jsonNumber(totalTime) << ",\n"
      << "  \"wall_time_per_step_ms\": "
      << jsonNumber(totalSteps > 0 ? 1e3 * totalTime / static_cast<double>(totalSteps) : 0.0)
      << ",\n"
      << "  \"levels\": [";
-  for (std::size_t k = 0; k < levelJson.size(); ++k)
-    js << (k ? ",\n    " : "\n    ") << levelJson[k];
-  js << (levelJson.empty() ? "]\n" : "\n  ]\n") << "}\n";
-  recorder.writeSummary(js.str());
-  progress.message("claydem: finished in " + std::to_string(totalTime) + " s; outputs in " +
-                   options.outDir);
+  for (std::size_t k = 0; k < state_.levelJson.size(); ++k)
+    js << (k ? ",\n    " : "\n    ") << state_.levelJson[k];
+  js << (state_.levelJson.empty() ? "]\n" : "\n  ]\n") << "}\n";
+  recorder_->writeSummary(js.str());
+  state_.stage = Stage::Finished;
+  stageClock_ = Clock::now();
+  if (checkpointsOn()) checkpointNow("finished");
+  progress_.message("claydem: finished in " + std::to_string(totalTime) + " s; outputs in " + dir_);
+}
+
+RunOutcome Run::execute() {
+  RunOutcome outcome;
+  if (options_.resume) {
+    if (!resume()) {
+      outcome.end = RunEnd::AlreadyFinished;
+      outcome.message = "claydem: the run in " + dir_ + " has finished already; nothing to do";
+      return outcome;
+    }
+  } else {
+    startFresh();
+  }
+  stageClock_ = Clock::now();
+  levelClock_ = Clock::now();
+  lastCheckpointClock_ = Clock::now();
+  if (config_.guards.enabled && checkpointsOn() && snapshotStep_ < 0) takeSnapshot("start");
+  try {
+    if (state_.stage == Stage::Sedimentation) sedimentation();
+    const CompressionConfig& cc = config_.compression;
+    if (state_.stage == Stage::Compression) {
+      if (cc.enabled) {
+        if (!state_.compressionStarted) {
+          // The top wall starts just above the bed.
+          sim_->setTopWall(sim_->highestPoint() + config_.interaction.mechanicalGap +
+                           config_.integrator.freeStep);
+          state_.compressionStarted = true;
+          state_.h0 = sim_->box().height();
+          state_.nextRecord = cc.recordStrain;
+        }
+        if (cc.control == CompressionControl::Stress) {
+          compressionStress();
+        } else {
+          compressionStrain();
+        }
+      }
+      finish();
+    }
+  } catch (StopRun& stop) {
+    outcome.end = stop.end;
+    outcome.message = std::move(stop.message);
+  }
+  outcome.settled = state_.settled;
+  outcome.levelsConverged = state_.levelsConverged;
+  outcome.levels =
+      config_.compression.control == CompressionControl::Stress && config_.compression.enabled
+          ? static_cast<int>(config_.compression.levels.size())
+          : 0;
+  outcome.voidRatioAfterSedimentation = state_.voidRatioAfterSedimentation;
   return outcome;
+}
+
+}  // namespace
+
+std::uint64_t scenarioFingerprint(const ScenarioConfig& config) {
+  YAML::Node description = describeScenario(config);
+  description.remove("checkpoint");
+  description.remove("guards");
+  if (description["output"]) description["output"].remove("log_interval");
+  YAML::Emitter emitter;
+  emitter << description;
+  return checkpoint::fnv1a64(emitter.c_str());
+}
+
+RunOutcome runScenario(const ScenarioConfig& config, const RunOptions& options) {
+  if (options.threads > 0) omp_set_num_threads(options.threads);
+  Run run(config, options);
+  return run.execute();
 }
 
 }  // namespace claydem::engine

@@ -130,4 +130,101 @@ void RunRecorder::writeSummary(const std::string& json) const {
   writeFileAtomically(outDir_ + "/summary.json", json);
 }
 
+namespace {
+
+void writeRecord(checkpoint::ByteWriter& out, const Record& r) {
+  out.string(r.stage);
+  out.string(r.state);
+  out.i64(r.step);
+  out.f64(r.wallTime);
+  out.f64(r.targetPressure);
+  out.boolean(r.converged);
+  out.f64(r.pTop);
+  out.f64(r.pBottom);
+  out.mat3(r.contactStress);
+  out.f64(r.voidRatio);
+  out.f64(r.bedVoidRatio);
+  const CoordinationCounts& c = r.coordination;
+  for (const int k : {c.interacting, c.contacts, c.faceToFace, c.edgeToFace, c.other}) out.i32(k);
+  out.f64(c.cn);
+  out.f64(c.cnContact);
+  out.mat3(r.fabric);
+  out.f64(r.fabricIndex);
+  for (const int k : r.inclinations) out.i32(k);
+  out.f64(r.meanForceRatio);
+  out.f64(r.maxForceRatio);
+  out.f64(r.kineticEnergy);
+  out.f64(r.inertiaRatio);
+  out.f64(r.height);
+  out.f64(r.iv);
+}
+
+Record readRecord(checkpoint::ByteReader& in) {
+  Record r;
+  r.stage = in.string();
+  r.state = in.string();
+  r.step = in.i64();
+  r.wallTime = in.f64();
+  r.targetPressure = in.f64();
+  r.converged = in.boolean();
+  r.pTop = in.f64();
+  r.pBottom = in.f64();
+  r.contactStress = in.mat3();
+  r.voidRatio = in.f64();
+  r.bedVoidRatio = in.f64();
+  CoordinationCounts& c = r.coordination;
+  c.interacting = in.i32();
+  c.contacts = in.i32();
+  c.faceToFace = in.i32();
+  c.edgeToFace = in.i32();
+  c.other = in.i32();
+  c.cn = in.f64();
+  c.cnContact = in.f64();
+  r.fabric = in.mat3();
+  r.fabricIndex = in.f64();
+  for (int& k : r.inclinations) k = in.i32();
+  r.meanForceRatio = in.f64();
+  r.maxForceRatio = in.f64();
+  r.kineticEnergy = in.f64();
+  r.inertiaRatio = in.f64();
+  r.height = in.f64();
+  r.iv = in.f64();
+  return r;
+}
+
+void writeRecords(checkpoint::ByteWriter& out, const std::vector<Record>& records) {
+  out.u64(records.size());
+  for (const Record& r : records) writeRecord(out, r);
+}
+
+std::vector<Record> readRecords(checkpoint::ByteReader& in) {
+  std::vector<Record> records(in.count(100));
+  for (Record& r : records) r = readRecord(in);
+  return records;
+}
+
+}  // namespace
+
+void RunRecorder::save(checkpoint::ByteWriter& out) const {
+  out.tag("RECO");
+  writeRecords(out, sedimentation_);
+  writeRecords(out, compression_);
+  out.u64(pvd_.size());
+  for (const PvdEntry& e : pvd_) {
+    out.f64(e.time);
+    out.string(e.file);
+  }
+}
+
+void RunRecorder::restore(checkpoint::ByteReader& in) {
+  in.tag("RECO");
+  sedimentation_ = readRecords(in);
+  compression_ = readRecords(in);
+  pvd_.assign(in.count(16), PvdEntry{});
+  for (PvdEntry& e : pvd_) {
+    e.time = in.f64();
+    e.file = in.string();
+  }
+}
+
 }  // namespace claydem::engine

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/checkpoint/byte_stream.hpp"
 #include "engine/core/simulation.hpp"
 #include "engine/output/state_files.hpp"
 
@@ -54,6 +55,12 @@ class RunRecorder {
   const std::vector<Record>& sedimentation() const { return sedimentation_; }
   const std::vector<Record>& compression() const { return compression_; }
   void writeSummary(const std::string& json) const;
+  const std::vector<PvdEntry>& pvdEntries() const { return pvd_; }
+
+  // Checkpoints: the rows so far (with every field, doubles as their bits) and the ParaView
+  // collection's entries, so that a resumed run writes the same files.
+  void save(checkpoint::ByteWriter& out) const;
+  void restore(checkpoint::ByteReader& in);
 
  private:
   void writeState(const Simulation& sim, const std::string& name, long long step);

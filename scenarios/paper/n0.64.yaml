@@ -27,9 +27,18 @@ interaction:
   mechanical_gap: 0.9 nm
   contact:
     modulus: 10 MPa
+    # Table 1's E gives K_n = 2 E R = 1.83 N/m (R = 91.5 nm, SPEC 8). An edge-to-face bond
+    # at d_m pulls with ~60 nN of van der Waals attraction, so that contact lets the edge
+    # sink ~30 nm into the face (the platelets are 40 nm thick), and the deep-overlap guard
+    # stops the run during sedimentation (docs/engine.md, "Contact stiffness"). This run
+    # keeps the platelets nearly rigid, as PFC's blocks are meant to be: 600 N/m holds such
+    # a bond at 0.1 nm. Delete this line for Table 1 literally.
+    normal_stiffness: 600 N/m
     stiffness_ratio: 2
     friction: 0.5
     rolling_friction: 0.15
+integrator:
+  near_step_fraction: 1.0   # the in-contact step cap, 1.0 d_m: transmits the load (docs/engine.md)
 sedimentation:
   max_steps: 60000
   record_every: 10000

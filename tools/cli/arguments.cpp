@@ -9,11 +9,11 @@
 namespace claydem::cli {
 
 std::optional<CommandLine> parseCommandLine(const std::vector<std::string>& args,
-                                            const char* command, const char* usage,
-                                            std::initializer_list<std::string_view> flags,
-                                            int& status) {
+                                            const CommandSyntax& syntax, int& status) {
   CommandLine line;
   status = kExitBadInput;
+  const char* command = syntax.command;
+  const char* usage = syntax.usage;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "-h" || a == "--help") {
@@ -21,12 +21,14 @@ std::optional<CommandLine> parseCommandLine(const std::vector<std::string>& args
       status = kExitOk;
       return std::nullopt;
     }
-    if ((a == "--out" || a == "--threads") && i + 1 >= args.size()) {
+    bool takesValue = a == "--out" || a == "--threads";
+    for (std::string_view o : syntax.valueOptions) takesValue = takesValue || a == o;
+    if (takesValue && i + 1 >= args.size()) {
       std::fprintf(stderr, "claydem %s: %s needs a value\n%s", command, a.c_str(), usage);
       return std::nullopt;
     }
     bool isFlag = false;
-    for (std::string_view f : flags) isFlag = isFlag || a == f;
+    for (std::string_view f : syntax.flags) isFlag = isFlag || a == f;
     if (a == "--out") {
       line.outDir = args[++i];
     } else if (a == "--threads") {
@@ -40,6 +42,8 @@ std::optional<CommandLine> parseCommandLine(const std::vector<std::string>& args
                      value.c_str());
         return std::nullopt;
       }
+    } else if (takesValue) {
+      line.values[a] = args[++i];
     } else if (isFlag) {
       line.flags.insert(a);
     } else if (!a.empty() && a[0] == '-') {
@@ -52,12 +56,19 @@ std::optional<CommandLine> parseCommandLine(const std::vector<std::string>& args
       return std::nullopt;
     }
   }
-  if (line.input.empty() || line.outDir.empty()) {
+  if (line.input.empty() || (syntax.outRequired && line.outDir.empty())) {
     std::fputs(usage, stderr);
     return std::nullopt;
   }
   status = kExitOk;
   return line;
+}
+
+std::optional<CommandLine> parseCommandLine(const std::vector<std::string>& args,
+                                            const char* command, const char* usage,
+                                            std::initializer_list<std::string_view> flags,
+                                            int& status) {
+  return parseCommandLine(args, CommandSyntax{command, usage, flags, {}, true}, status);
 }
 
 }  // namespace claydem::cli

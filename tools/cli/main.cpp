@@ -18,13 +18,22 @@ constexpr const char* kUsage =
     "\n"
     "  run SCENARIO.yaml --out DIR [--threads N] [--force] [--quiet]\n"
     "        generate a cloud of platelets, let it settle under gravity, compress it\n"
-    "        one-dimensionally; writes the observables, states and plots data to DIR\n"
+    "        one-dimensionally; writes the observables, states and plots data to DIR,\n"
+    "        with checkpoints (DIR/checkpoint.bin)\n"
+    "  run --resume DIR [--checkpoint FILE] [--threads N] [--quiet]\n"
+    "  run SCENARIO.yaml --out DIR --resume [--checkpoint FILE]\n"
+    "        continue an interrupted run from its checkpoint (bit for bit)\n"
+    "\n"
+    "  status DIR\n"
+    "        stage, load level, steps and checkpoints of a run folder\n"
     "\n"
     "options:\n"
     "  -h, --help     show this help\n"
     "  --version      print the version\n"
     "\n"
-    "Exit status: 0 success, 1 runtime failure, 2 bad input (nothing written).\n";
+    "Exit status: 0 success, 1 runtime failure, 2 bad input or refused run folder or\n"
+    "checkpoint (nothing written), 3 a run guard tripped, 4 cannot write the run folder,\n"
+    "130 interrupted by SIGINT/SIGTERM (checkpoint written; see docs/checkpoints.md).\n";
 
 }  // namespace
 
@@ -46,6 +55,7 @@ int main(int argc, char** argv) {
   args.erase(args.begin());
   if (command == "pair") return claydem::cli::pairCommand(args);
   if (command == "run") return claydem::cli::runCommand(args);
+  if (command == "status") return claydem::cli::statusCommand(args);
   std::fprintf(stderr, "claydem: unknown command '%s'\n\n%s", command.c_str(), kUsage);
   return claydem::cli::kExitBadInput;
 }

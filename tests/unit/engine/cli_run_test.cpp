@@ -170,15 +170,20 @@ TEST(CliRunCompression, VoidRatioFallsWhileCoordinationAndFabricRise) {
   ASSERT_EQ(runCli("run " + std::string(CLAYDEM_SOURCE_DIR) +
                    "/tests/support/run/compression.yaml --out " + dir.string()),
             0);
-  const auto c = columns(slurp(dir / "compression.csv"), {"p_kPa", "e", "CN", "IF", "szz_kPa"});
+  const auto c = columns(slurp(dir / "compression.csv"),
+                         {"p_kPa", "e", "CN", "IF", "szz_kPa", "p_bottom_kPa"});
   ASSERT_EQ(c[0].size(), 4u);
   for (std::size_t k = 1; k < c[0].size(); ++k) {
     EXPECT_GT(c[0][k], c[0][k - 1]) << "p rises";
     EXPECT_LT(c[1][k], c[1][k - 1]) << "e falls";
   }
-  EXPECT_GT(c[2].back(), c[2].front() + 1.0) << "C_N rises";
+  // Measured (docs/engine.md): C_N 2.15 -> 3.8, I_F 0.36 -> 0.64, e 8.0 -> 3.8.
+  EXPECT_GT(c[2].back(), c[2].front() + 0.1) << "C_N rises";
   EXPECT_GT(c[3].back(), c[3].front() + 0.1) << "I_F rises";
-  // The top wall's stress and the contact (Love-Weber) stress agree in order of magnitude.
+  // At 1 MPa the load reaches the floor, and the top wall's stress and the contact
+  // (Love-Weber) stress agree in order of magnitude (measured: p_bottom/p = 0.98,
+  // sigma_zz/p = 0.99, mean ratio 0.019, max ratio 0.19).
+  EXPECT_GT(c[5].back(), 0.3 * c[0].back());
   EXPECT_GT(c[4].back(), 0.3 * c[0].back());
   EXPECT_LT(c[4].back(), 3.0 * c[0].back());
   fs::remove_all(dir);

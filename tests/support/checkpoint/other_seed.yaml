@@ -1,0 +1,12 @@
+# run.yaml with another seed: a different scenario, whose resume into run.yaml's folder
+# must be refused.
+scenario: {name: checkpointed}
+platelets: {count: 24}
+box: {initial_void_ratio: 12.0, seed: 8, lateral_size: 2.5 um}
+medium: {concentration: 0.16 mol/L}
+sedimentation: {max_steps: 1500, record_every: 500, check_every: 50}
+compression:
+  levels: [1 kPa, 10 kPa, 100 kPa]
+  max_steps_per_level: 300
+output: {paraview: true}
+checkpoint: {every_steps: 40}

@@ -1,0 +1,4 @@
+medium: &m
+  concentration: *m
+interaction: *m
+<<: *m
