@@ -19,11 +19,14 @@ run_asan() {
   cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCLAYDEM_SANITIZE=ON \
     -DCLAYDEM_BUILD_TESTS=ON -DCLAYDEM_BUILD_BENCH=OFF >/dev/null
   cmake --build "$dir" -j "$jobs"
-  # detect_leaks: a leak fails the test too. PlotRun.SyntheticCurve only tests the Python
-  # plotting script (no C++), so it is the one test left out.
+  # detect_leaks: a leak fails the test too. Left out: PlotRun.SyntheticCurve, which only
+  # tests the Python plotting script (no C++), and CliRunCompression, a 60000-step physics
+  # run that exceeds ctest's 300 s limit under ASan (it runs in the normal suite; the same
+  # engine, protocol and output code runs under ASan in the other CliRun*, CliResume*,
+  # Checkpoint* and Simulation* tests).
   ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:detect_stack_use_after_return=1:strict_string_checks=1:check_initialization_order=1" \
     UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1" \
-    ctest --test-dir "$dir" --output-on-failure -j "$jobs" -E '^PlotRun\.'
+    ctest --test-dir "$dir" --output-on-failure -j "$jobs" -E '^(PlotRun\.|CliRunCompression\.)'
 }
 
 run_tsan() {
