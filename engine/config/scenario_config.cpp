@@ -11,6 +11,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -273,12 +274,56 @@ class SectionReader {
   Diagnostics& diagnostics_;
 };
 
+// A run's name goes into summary.json, resolved.yaml and log lines: it must be text that
+// round-trips through them, i.e. valid UTF-8 without control characters.
+bool isPrintableUtf8(std::string_view text) {
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto lead = static_cast<unsigned char>(text[i]);
+    int extra = 0;
+    std::uint32_t code = 0;
+    if (lead < 0x80) {
+      if (lead < 0x20 || lead == 0x7f) return false;
+      ++i;
+      continue;
+    } else if ((lead & 0xe0) == 0xc0) {
+      extra = 1, code = lead & 0x1fu;
+    } else if ((lead & 0xf0) == 0xe0) {
+      extra = 2, code = lead & 0x0fu;
+    } else if ((lead & 0xf8) == 0xf0) {
+      extra = 3, code = lead & 0x07u;
+    } else {
+      return false;
+    }
+    if (i + static_cast<std::size_t>(extra) >= text.size()) return false;  // truncated
+    for (int k = 1; k <= extra; ++k) {
+      const auto c = static_cast<unsigned char>(text[i + static_cast<std::size_t>(k)]);
+      if ((c & 0xc0) != 0x80) return false;
+      code = (code << 6) | (c & 0x3fu);
+    }
+    // Overlong forms, surrogates, values beyond U+10FFFF and C1 controls are refused.
+    static constexpr std::uint32_t kMinimum[4] = {0, 0x80, 0x800, 0x10000};
+    if (code < kMinimum[extra] || (code >= 0xd800 && code <= 0xdfff) || code > 0x10ffff ||
+        (code >= 0x80 && code < 0xa0)) {
+      return false;
+    }
+    i += static_cast<std::size_t>(extra) + 1;
+  }
+  return true;
+}
+
 void readScenario(const YAML::Node& node, ScenarioConfig& config, Diagnostics& diagnostics) {
   diagnostics.checkKeys(node, "scenario", {"name"});
   const YAML::Node name = findKey(node, "name");
   if (!name.IsDefined()) return;
   if (!name.IsScalar() || name.Scalar().empty()) {
     diagnostics.rejectNode(name, "scenario.name", "must be a non-empty name",
+                           "a name, e.g. quickstart");
+    return;
+  }
+  if (!isPrintableUtf8(name.Scalar())) {
+    diagnostics.rejectNode(name, "scenario.name",
+                           "must be printable text (valid UTF-8, no control characters)",
                            "a name, e.g. quickstart");
     return;
   }
