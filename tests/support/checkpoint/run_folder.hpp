@@ -20,6 +20,8 @@
 #include <thread>
 #include <vector>
 
+#include "support/files.hpp"
+
 namespace claydem::testing_support {
 
 namespace fs = std::filesystem;
@@ -27,12 +29,7 @@ namespace fs = std::filesystem;
 inline const std::string kCheckpointFixtures =
     std::string(CLAYDEM_SOURCE_DIR) + "/tests/support/checkpoint/";
 
-inline std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+inline std::string slurp(const fs::path& p) { return readFile(p); }
 
 inline fs::path freshDir(const std::string& name) {
   const fs::path d =

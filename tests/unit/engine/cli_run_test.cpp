@@ -16,6 +16,7 @@
 #include "engine/observe/observables.hpp"
 #include "engine/output/state_files.hpp"
 #include "geometry/templates.hpp"
+#include "support/files.hpp"
 
 namespace claydem {
 namespace {
@@ -35,12 +36,7 @@ fs::path freshDir(const std::string& name) {
   return d;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string slurp(const fs::path& p) { return testing_support::readFile(p); }
 
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> out;

@@ -13,35 +13,16 @@
 #include <string>
 #include <vector>
 
+#include "support/files.hpp"
 #include "tools/fuzz/yaml_input_check.hpp"
 
 namespace claydem::fuzz {
 namespace {
 
+using testing_support::filesIn;
+using testing_support::readFile;
+
 const std::filesystem::path kSource = CLAYDEM_SOURCE_DIR;
-
-std::string readBytes(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
-
-// Files under `folder` (recursively) whose name ends with `suffix` (empty: all), sorted.
-std::vector<std::filesystem::path> filesIn(const std::filesystem::path& folder,
-                                           const std::string& suffix) {
-  std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(folder)) {
-    const std::string name = entry.path().filename().string();
-    if (entry.is_regular_file() && name.size() >= suffix.size() &&
-        name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0 &&
-        name != "README.md") {
-      files.push_back(entry.path());
-    }
-  }
-  std::sort(files.begin(), files.end());
-  return files;
-}
 
 class FuzzRegressionYaml : public ::testing::Test {
  protected:
@@ -55,7 +36,7 @@ class FuzzRegressionYaml : public ::testing::Test {
   // Runs the check on every file; returns how many were checked.
   int checkAll(const std::vector<std::filesystem::path>& files) {
     for (const std::filesystem::path& file : files) {
-      EXPECT_EQ(checkYamlInput(readBytes(file), folder_), "") << file;
+      EXPECT_EQ(checkYamlInput(readFile(file), folder_), "") << file;
     }
     return static_cast<int>(files.size());
   }

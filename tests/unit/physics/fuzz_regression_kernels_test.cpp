@@ -16,31 +16,16 @@
 #include <vector>
 
 #include "engine/config/pair_config.hpp"
+#include "support/files.hpp"
 #include "tools/fuzz/pair_kernel_check.hpp"
 
 namespace claydem::fuzz {
 namespace {
 
+using testing_support::filesIn;
+using testing_support::readFile;
+
 const std::filesystem::path kSource = CLAYDEM_SOURCE_DIR;
-
-std::string readBytes(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
-
-std::vector<std::filesystem::path> filesIn(const std::filesystem::path& folder) {
-  std::vector<std::filesystem::path> files;
-  if (!std::filesystem::exists(folder)) return files;
-  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
-    if (entry.is_regular_file() && entry.path().filename() != "README.md") {
-      files.push_back(entry.path());
-    }
-  }
-  std::sort(files.begin(), files.end());
-  return files;
-}
 
 // The seeds must reach the laws as make_kernel_seeds.py intends: if the decoder and the
 // generator drift apart, fuzzing would start from refused inputs.
@@ -51,7 +36,7 @@ TEST(FuzzRegressionKernels, SeedPlacementsHoldAndReachTheLaws) {
   int evaluated = 0, overlaps = 0, contacts = 0, cuboids = 0, parallel = 0, perpendicular = 0;
   for (const std::filesystem::path& seed : seeds) {
     KernelReach reach;
-    EXPECT_EQ(checkPairKernels(readBytes(seed), &reach), "") << seed;
+    EXPECT_EQ(checkPairKernels(readFile(seed), &reach), "") << seed;
     EXPECT_TRUE(reach.evaluated) << seed;
     evaluated += reach.evaluated;
     overlaps += reach.overlap;
@@ -77,7 +62,7 @@ TEST(FuzzRegressionKernels, SavedFuzzInputsHold) {
       filesIn(kSource / "tests/support/fuzz/pair_kernels");
   EXPECT_GE(saved.size(), 1u);
   for (const std::filesystem::path& input : saved) {
-    EXPECT_EQ(checkPairKernels(readBytes(input)), "") << input;
+    EXPECT_EQ(checkPairKernels(readFile(input)), "") << input;
   }
 }
 
@@ -91,7 +76,7 @@ TEST(FuzzRegressionKernels, SavedFuzzInputsHold) {
 TEST(FuzzRegressionKernels, SeparatingAxisFallbackGivesClosestPoints) {
   KernelReach reach;
   const std::string input =
-      readBytes(kSource / "tests/support/fuzz/pair_kernels/separating_axis_points_apart.bin");
+      readFile(kSource / "tests/support/fuzz/pair_kernels/separating_axis_points_apart.bin");
   EXPECT_EQ(checkPairKernels(input, &reach), "");
   ASSERT_TRUE(reach.evaluated);
   EXPECT_TRUE(reach.pointsConsistent) << "separating-axis fallback: " << reach.separatingAxis;
