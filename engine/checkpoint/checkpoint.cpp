@@ -1,5 +1,7 @@
 #include "engine/checkpoint/checkpoint.hpp"
 
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -102,16 +104,24 @@ void writeCheckpoint(const std::string& folder, std::string_view meta, std::stri
   const std::string previous = folder + "/" + kPreviousName;
   // 1. The new file, complete and fsync'ed, under a temporary name (both old ones intact).
   const std::string temporary = writeTemporaryFile(latest, encodeCheckpoint(meta, payload));
-  // 2. latest -> previous (the old previous goes; the old latest stays valid as previous).
+  // 2. previous := latest, without ever removing latest: a hard link to it under a temporary
+  //    name, renamed over previous (atomic). A file system without hard links falls back to
+  //    renaming latest itself, which leaves a moment without checkpoint.bin (resume then
+  //    reads checkpoint.prev.bin).
   std::error_code ec;
   if (std::filesystem::exists(latest, ec)) {
-    if (std::rename(latest.c_str(), previous.c_str()) != 0) {
+    const std::string link = temporaryNameFor(previous);
+    ::unlink(link.c_str());
+    const bool linked = ::link(latest.c_str(), link.c_str()) == 0;
+    const std::string& from = linked ? link : latest;
+    if (std::rename(from.c_str(), previous.c_str()) != 0) {
       const int error = errno;
       ::remove(temporary.c_str());
+      if (linked) ::unlink(link.c_str());
       throw OutputError("cannot write " + previous + ": " + std::strerror(error));
     }
   }
-  // 3. temporary -> latest.
+  // 3. temporary -> latest (atomic: a reader sees the old latest or the new one).
   renameDurably(temporary, latest);
 }
 

@@ -14,9 +14,10 @@
 // The file is exactly 32 + M + P bytes long; anything else is refused.
 //
 // Rotation: a run folder holds checkpoint.bin (the latest) and checkpoint.prev.bin (the one
-// before). A new checkpoint is written to a temporary file and fsync'ed; then
-// checkpoint.bin is renamed to checkpoint.prev.bin and the temporary to checkpoint.bin, so at
-// every instant at least one complete, valid checkpoint is on disk.
+// before). A new checkpoint is written to a temporary file and fsync'ed; then a hard link
+// to checkpoint.bin replaces checkpoint.prev.bin and the temporary replaces checkpoint.bin,
+// both by rename(2). So at every instant checkpoint.bin exists and is complete and valid,
+// and so is checkpoint.prev.bin once a second checkpoint was written.
 #pragma once
 
 #include <cstdint>

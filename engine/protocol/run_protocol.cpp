@@ -368,7 +368,8 @@ bool Run::resume() {
     path = latest;
     if (!fs::exists(latest, ec)) {
       if (fs::exists(previous, ec)) {
-        // Only possible if a run died between the two renames of the rotation.
+        // Only possible on a file system without hard links, if a run died between the two
+        // renames of the rotation (checkpoint.cpp).
         progress_.message("claydem: " + latest + " is missing; resuming from " + previous);
         path = previous;
       } else if (fs::exists(dir_ + "/summary.json", ec)) {

@@ -7,6 +7,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <bit>
 #include <cmath>
 #include <csignal>
@@ -14,6 +15,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <thread>
 
 #include "engine/checkpoint/byte_stream.hpp"
 #include "engine/checkpoint/checkpoint.hpp"
@@ -176,6 +178,43 @@ TEST_F(CheckpointFolder, RotationKeepsThePreviousOne) {
   int files = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir_)) ++files;
   EXPECT_EQ(files, 2);  // no temporary left
+}
+
+// The latest checkpoint never disappears, not even for the moment between the rotation's
+// renames (a SIGKILL there used to leave only checkpoint.prev.bin): a reader polling the
+// folder while checkpoints are written always finds checkpoint.bin, complete and valid.
+TEST_F(CheckpointFolder, TheLatestCheckpointIsOnDiskAtEveryMoment) {
+  const std::string folder = dir_.string();
+  writeCheckpoint(folder, "step: 0\n", std::string(4096, '0'));
+  std::atomic<bool> done{false};
+  std::atomic<int> reads{0}, missing{0}, invalid{0};
+  std::thread reader([&] {
+    while (!done.load()) {
+      std::ifstream in(dir_ / kLatestName, std::ios::binary);
+      if (!in) {
+        ++missing;
+        continue;
+      }
+      std::ostringstream bytes;
+      bytes << in.rdbuf();
+      try {
+        decodeCheckpoint(bytes.str(), "checkpoint.bin");
+      } catch (const std::runtime_error&) {
+        ++invalid;
+      }
+      ++reads;
+    }
+  });
+  for (int k = 1; k <= 400; ++k) {
+    writeCheckpoint(folder, "step: " + std::to_string(k) + "\n", std::string(4096, 'a' + k % 26));
+  }
+  done = true;
+  reader.join();
+  EXPECT_GT(reads.load(), 0);
+  EXPECT_EQ(missing.load(), 0);
+  EXPECT_EQ(invalid.load(), 0);
+  EXPECT_EQ(metaValue(readCheckpoint((dir_ / kLatestName).string()).meta, "step"), "400");
+  EXPECT_EQ(metaValue(readCheckpoint((dir_ / kPreviousName).string()).meta, "step"), "399");
 }
 
 TEST_F(CheckpointFolder, AFullDiskKeepsBothCheckpointsIntact) {
