@@ -65,7 +65,7 @@ Simulation::Simulation(std::vector<geometry::Prism> templates, Configuration ini
   scaledMass_.resize(n);
   scaledInertia_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    scaledMass_[i] = library_[config_.templateIds[i]].mass;
+    scaledMass_[i] = Vec3::Constant(library_[config_.templateIds[i]].mass);
     scaledInertia_[i] = library_[config_.templateIds[i]].maxInertia;
   }
   wallHistory_.assign(n, {});
@@ -272,7 +272,11 @@ void Simulation::integrateBodies(double topWallStep) {
     const PlateletTemplate& tmpl = library_[config_.templateIds[i]];
     const Vec3 c = config_.positions[i];
     Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
+    // Pair stiffness (any direction) and wall stiffness per axis (the walls' normals are the
+    // box axes): the inertia scaling of the translation is per axis, so a body beside a
+    // frictionless side wall still falls or slides along it at its own pace.
     double stiffness = 0, scale = 0, clearance = kInfinity;
+    Vec3 wallStiffness = Vec3::Zero();
     bool touching = false;
 
     // Pairs, in increasing pair index (a fixed order for any thread count).
@@ -317,12 +321,12 @@ void Simulation::integrateBodies(double topWallStep) {
         if (!out.contact) {
           // Within one step of touching (the body at the in-contact cap, the top wall at
           // its servo cap): count the spring already, as for pairs (docs/engine.md).
-          if (out.gap < 2.0 * wallContactReach) stiffness += wp.normalStiffness;
+          if (out.gap < 2.0 * wallContactReach) wallStiffness[w / 2] += wp.normalStiffness;
           continue;
         }
         force += out.force;
         torque += (out.point - c).cross(out.force);
-        stiffness += wp.normalStiffness;
+        wallStiffness[w / 2] += wp.normalStiffness;
         scale += out.force.norm();
         touching = true;
       }
@@ -359,15 +363,19 @@ void Simulation::integrateBodies(double topWallStep) {
       kinetic[i] = 0.25 * (vOld2 + vNew2);
     } else {
       const double s = ic.stiffnessSafety;
-      const double mass = std::max(tmpl.mass, s * stiffness * dt * dt);
+      Vec3 mass;
+      for (int a = 0; a < 3; ++a)
+        mass[a] = std::max(tmpl.mass, s * (stiffness + wallStiffness[a]) * dt * dt);
+      // A wall contact also resists turning, whatever its normal.
+      const double turning = stiffness + wallStiffness.sum();
       const double inertia = std::max(
-          tmpl.maxInertia, s * stiffness * tmpl.boundingRadius * tmpl.boundingRadius * dt * dt);
-      massRatio[i] = mass / tmpl.mass;
+          tmpl.maxInertia, s * turning * tmpl.boundingRadius * tmpl.boundingRadius * dt * dt);
+      massRatio[i] = mass.sum() / (3.0 * tmpl.mass);
       // The scaled inertia changes from step to step with the stiffness. When it grows, carry
       // momentum rather than velocity across the change, so that a body entering a stiffer
       // region slows down instead of gaining kinetic energy; when it shrinks keep the
       // velocity (momentum would speed it up). Kinetic energy never grows (docs/engine.md).
-      v *= std::min(1.0, scaledMass_[i] / mass);
+      for (int a = 0; a < 3; ++a) v[a] *= std::min(1.0, scaledMass_[i][a] / mass[a]);
       omega *= std::min(1.0, scaledInertia_[i] / inertia);
       scaledMass_[i] = mass;
       scaledInertia_[i] = inertia;
@@ -376,7 +384,7 @@ void Simulation::integrateBodies(double topWallStep) {
         fd[a] = force[a] - ic.localDamping * std::abs(force[a]) * sign(v[a]);
         md[a] = torque[a] - ic.localDamping * std::abs(torque[a]) * sign(omega[a]);
       }
-      v += fd / mass * dt;
+      v += fd.cwiseQuotient(mass) * dt;
       omega += md / inertia * dt;
       // Displacement cap (docs/engine.md): no point of the body moves more than `cap`.
       const double cap = std::clamp(0.5 * (clearance - dm), ic.nearStepFraction * dm, ic.freeStep);
@@ -385,27 +393,38 @@ void Simulation::integrateBodies(double topWallStep) {
         v *= cap / move;
         omega *= cap / move;
       }
-      // Approach to a wall the body does not touch yet: at most half the remaining gap to
-      // d_m plus the spring's compression under the body's weight, so a falling platelet
-      // lands softly instead of hitting the floor at free-fall pace (docs/engine.md).
+      // Approach to a wall the body does not touch yet (docs/engine.md): the largest
+      // approach of any vertex is at most half the remaining gap to d_m plus the spring
+      // compression that balances the load pushing the body, max(|F|, |M|/R_b) / K_n (its
+      // weight alone for a falling platelet), so a falling platelet lands softly instead of
+      // hitting the floor at free-fall pace, and a body pushed hard can close the gap.
+      // Only the approach is slowed: first the translation towards the wall, then, if its
+      // turning alone still brings a vertex too close, the rotation. Motion along the wall
+      // is kept. (Scaling the whole motion, with the weight as the load, froze a platelet
+      // that sat at d_m from a side wall: under the top wall it carried the whole load
+      // without passing it on, the runs' p_bottom ~ 1e-3 kPa under 1 MPa.)
       if (params_.walls) {
+        const double load = std::max(force.norm(), torque.norm() / tmpl.boundingRadius);
         const double landing =
-            tmpl.weight /
-            wallContact_[static_cast<std::size_t>(config_.templateIds[i])].normalStiffness;
+            load / wallContact_[static_cast<std::size_t>(config_.templateIds[i])].normalStiffness;
         for (int w = 0; w < 6; ++w) {
           const physics::WallContactForce& out = wallOut_[i][static_cast<std::size_t>(w)];
           if (out.contact) continue;
           if (out.gap > dm + ic.freeStep + 2.0 * tmpl.boundingRadius) continue;  // far away
           const double allowed = 0.5 * std::max(out.gap - dm, 0.0) + landing;
-          // The largest approach of any vertex: -n . (v + omega x (x_k - c)) dt.
+          // Approach of vertex k: (-n . v + -n . (omega x (x_k - c))) dt.
           const Vec3 inward = wallPlane(w).normal;
-          double approach = 0;
+          const double translation = -inward.dot(v) * dt;
+          double rotation = -kInfinity;
           for (const Vec3& x : world)
-            approach = std::max(approach, -inward.dot(v + omega.cross(x - c)));
-          approach *= dt;
-          if (approach > allowed) {
-            v *= allowed / approach;
-            omega *= allowed / approach;
+            rotation = std::max(rotation, -inward.dot(omega.cross(x - c)) * dt);
+          if (translation + rotation <= allowed) continue;
+          if (rotation <= allowed) {
+            // Slow the translation towards the wall just enough (it stays >= 0).
+            v += inward * ((translation - (allowed - rotation)) / dt);
+          } else {
+            if (translation > 0) v += inward * (translation / dt);  // no translation towards it
+            omega *= (allowed - std::min(translation, 0.0)) / rotation;
           }
         }
       }
@@ -668,7 +687,7 @@ void Simulation::saveState(checkpoint::ByteWriter& out) const {
   writeVec3s(out, lastRotation_);
   writeDoubles(out, travel_);
   writeDoubles(out, travelAtRebuild_);
-  writeDoubles(out, scaledMass_);
+  writeVec3s(out, scaledMass_);
   writeDoubles(out, scaledInertia_);
   for (std::size_t i = 0; i < n; ++i) {
     for (int w = 0; w < 6; ++w) {
@@ -773,7 +792,7 @@ void Simulation::restoreState(checkpoint::ByteReader& in) {
   lastRotation_ = readVec3s(in, n, "last rotations");
   travel_ = readDoubles(in, n, "travel counters");
   travelAtRebuild_ = readDoubles(in, n, "travel counters at the last rebuild");
-  scaledMass_ = readDoubles(in, n, "scaled masses");
+  scaledMass_ = readVec3s(in, n, "scaled masses");
   scaledInertia_ = readDoubles(in, n, "scaled inertias");
   wallHistory_.assign(n, {});
   wallOut_.assign(n, {});

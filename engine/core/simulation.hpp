@@ -15,10 +15,11 @@
 //    and for the world angular momentum (which makes linear and angular momentum exact to
 //    round-off when forces and torques balance pairwise); for validation.
 //  - quasi-static: PFC's local non-viscous damping and per-body inertia scaling, mass
-//    m_i = max(m_true, s k_i dt^2) and a scalar rotational inertia
-//    max(I_max, s k_i R_b^2 dt^2), k_i the sum of the body's pair and wall stiffnesses (which
-//    include the DLVO stiffness), s = stiffness_safety; plus a per-body displacement cap
-//    from its clearance (docs/engine.md).
+//    per axis a, m_i,a = max(m_true, s (k_i + w_i,a) dt^2), and a scalar rotational inertia
+//    max(I_max, s (k_i + sum_a w_i,a) R_b^2 dt^2), k_i the sum of the body's pair
+//    stiffnesses (which include the DLVO stiffness), w_i,a that of its walls normal to axis
+//    a, s = stiffness_safety; plus a per-body displacement cap from its clearance
+//    (docs/engine.md).
 #pragma once
 
 #include <array>
@@ -182,7 +183,8 @@ class Simulation {
   std::vector<Vec3> velocity_, angularVelocity_, angularMomentum_;
   std::vector<Vec3> lastDisplacement_, lastRotation_;
   std::vector<double> travel_, travelAtRebuild_;
-  std::vector<double> scaledMass_, scaledInertia_;  // quasi-static inertia of the last step
+  std::vector<Vec3> scaledMass_;       // quasi-static translational mass per axis, last step
+  std::vector<double> scaledInertia_;  // quasi-static rotational inertia of the last step
   std::vector<std::array<physics::WallContactHistory, 6>> wallHistory_;
   std::vector<std::array<physics::WallContactForce, 6>> wallOut_;
 

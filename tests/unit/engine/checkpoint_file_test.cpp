@@ -160,8 +160,9 @@ TEST_F(CheckpointFolder, EveryFlippedByteAndEveryTruncationIsDetected) {
             "c.bin: not a claydem checkpoint (bad magic)");
   std::string version = good;
   version[8] = 9;
-  EXPECT_EQ(errorOf([&] { decodeCheckpoint(version, "c.bin"); }),
-            "c.bin: format version 9, this claydem reads version 1");
+  EXPECT_EQ(
+      errorOf([&] { decodeCheckpoint(version, "c.bin"); }),
+      "c.bin: format version 9, this claydem reads version " + std::to_string(kFormatVersion));
   EXPECT_NE(errorOf([&] { readCheckpoint((dir_ / "none.bin").string()); }).find("cannot open"),
             std::string::npos);
 }

@@ -173,15 +173,16 @@ TEST(CliRunCompression, VoidRatioFallsWhileCoordinationAndFabricRise) {
     EXPECT_GT(c[0][k], c[0][k - 1]) << "p rises";
     EXPECT_LT(c[1][k], c[1][k - 1]) << "e falls";
   }
-  // Measured (docs/engine.md): C_N 2.15 -> 3.8, I_F 0.36 -> 0.64, e 8.0 -> 3.8.
+  // Measured (docs/engine.md, "The load sink"): C_N 3.05 -> 4.15, I_F 0.42 -> 0.66,
+  // e 6.0 -> 3.7.
   EXPECT_GT(c[2].back(), c[2].front() + 0.1) << "C_N rises";
   EXPECT_GT(c[3].back(), c[3].front() + 0.1) << "I_F rises";
   // At 1 MPa the load reaches the floor, and the top wall's stress and the contact
-  // (Love-Weber) stress agree in order of magnitude (measured: p_bottom/p = 0.98,
-  // sigma_zz/p = 0.99, mean ratio 0.019, max ratio 0.19).
-  EXPECT_GT(c[5].back(), 0.3 * c[0].back());
-  EXPECT_GT(c[4].back(), 0.3 * c[0].back());
-  EXPECT_LT(c[4].back(), 3.0 * c[0].back());
+  // (Love-Weber) stress agree within 30-40 % (measured: p_bottom/p = 0.98,
+  // sigma_zz/p = 1.00, mean ratio 0.025, max ratio 0.29).
+  EXPECT_GT(c[5].back(), 0.7 * c[0].back()) << "the floor carries the load";
+  EXPECT_GT(c[4].back(), 0.7 * c[0].back());
+  EXPECT_LT(c[4].back(), 1.4 * c[0].back());
   fs::remove_all(dir);
 }
 
