@@ -27,7 +27,8 @@ PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 
 def write_run(folder, rows, name=None):
     os.makedirs(folder)
-    header = ["state", "step", "IF", "e", "p_kPa", "p_top_kPa", "Iv", "CN", "CN_contact"]
+    header = ["state", "step", "IF", "e", "p_kPa", "target_kPa", "p_top_kPa", "Iv", "CN",
+              "CN_contact"]
     with open(os.path.join(folder, "compression.csv"), "w", newline="") as handle:
         writer = csv.writer(handle)
         writer.writerow(header)
@@ -46,7 +47,7 @@ def synthetic_curve():
         e = 3.2 - 0.55 * math.log10(p)
         iv = (e - (3.2 - 1.1)) / 0.55
         rows.append({"state": f"p{k:02d}", "step": 1000 * (k + 1), "IF": 0.22 + 0.03 * k,
-                     "e": e, "p_kPa": p, "p_top_kPa": 1.01 * p,
+                     "e": e, "p_kPa": 0.9 * p, "target_kPa": p, "p_top_kPa": 1.01 * p,
                      "Iv": "nan" if k == 3 else iv, "CN": 2.2 + 0.2 * k,
                      "CN_contact": 0.5 + 0.15 * k})
     return rows

@@ -3,11 +3,15 @@
 
 usage: /usr/bin/python3 tools/plot/plot_run.py RUN_DIR [RUN_DIR ...] --out DIR
 
-Reads RUN_DIR/compression.csv (columns read by header name; needs p_kPa and e, and uses Iv,
-CN, CN_contact, IF when present) and writes four figures into DIR:
+Reads RUN_DIR/compression.csv (columns read by header name; needs p_kPa and e, and uses
+target_kPa, Iv, CN, CN_contact, IF when present) and writes four figures into DIR:
 
-  e_logp.png   void ratio e against p (kPa, log axis)
-  iv_logp.png  void index Iv against p, with Burland's intrinsic compression line
+  e_logp.png   void ratio e against the load step's target stress (kPa, log axis), as an
+               oedometer curve is drawn against the applied stress, with the top wall's
+               measured p at the end of each step as open markers (a level that did not
+               reach equilibrium can end far from its target: the wall's few contacts
+               form and break while a gel collapses). Without target_kPa: against p.
+  iv_logp.png  void index Iv against the same stress, with Burland's intrinsic compression line
                Iv = 2.45 - 1.285 x + 0.015 x^3, x = log10(p / kPa) (paper Eq. 18)
   e_cn.png     e against the coordination number C_N (solid) and the mechanical-contact
                C_N (dashed, when the CN_contact column is there)
@@ -32,7 +36,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-COLUMNS = ("p_kPa", "e", "Iv", "CN", "CN_contact", "IF")
+COLUMNS = ("p_kPa", "target_kPa", "e", "Iv", "CN", "CN_contact", "IF")
 REQUIRED = ("p_kPa", "e")
 
 
@@ -103,13 +107,29 @@ def style(index):
     return {"color": f"C{index % 10}", "marker": "o", "markersize": 4, "linewidth": 1.5}
 
 
+def stress_of(data):
+    """The applied stress of each row: the load step's target where the run has one."""
+    target = data.get("target_kPa")
+    if target is not None and np.any(np.isfinite(target) & (target > 0)):
+        return target, True
+    return data["p_kPa"], False
+
+
 def plot_e_logp(runs, path):
     fig, ax = plt.subplots(figsize=(6, 4.5))
+    any_target = False
     for i, (label, data) in enumerate(runs):
-        x, y = finite_pairs(data["p_kPa"], data["e"], positive_x=True)
+        stress, targeted = stress_of(data)
+        any_target = any_target or targeted
+        x, y = finite_pairs(stress, data["e"], positive_x=True)
         plot_series(ax, x, y, label=label, **style(i))
+        if targeted:
+            x, y = finite_pairs(data["p_kPa"], data["e"], positive_x=True)
+            if len(x):
+                ax.plot(x, y, linestyle="none", marker="o", markersize=5, markerfacecolor="none",
+                        color=f"C{i % 10}", label=f"{label}: measured p (top wall)")
     ax.set_xscale("log")
-    ax.set_xlabel("vertical stress p (kPa)")
+    ax.set_xlabel("applied vertical stress (kPa)" if any_target else "vertical stress p (kPa)")
     ax.set_ylabel("void ratio e")
     finish(fig, ax, path)
 
@@ -121,7 +141,7 @@ def plot_iv_logp(runs, path):
         if "Iv" not in data:
             print(f"plot_run: warning: {label} has no Iv column", file=sys.stderr)
             continue
-        x, y = finite_pairs(data["p_kPa"], data["Iv"], positive_x=True)
+        x, y = finite_pairs(stress_of(data)[0], data["Iv"], positive_x=True)
         pressures.extend(x)
         plot_series(ax, x, y, label=label, **style(i))
     low, high = (min(pressures), max(pressures)) if pressures else (1.0, 1e4)
@@ -131,7 +151,8 @@ def plot_iv_logp(runs, path):
     ax.plot(grid, burland_icl(grid), color="black", linestyle="--", linewidth=1.2,
             label="ICL (Burland 1990)")
     ax.set_xscale("log")
-    ax.set_xlabel("vertical stress p (kPa)")
+    ax.set_xlabel("applied vertical stress (kPa)" if any(stress_of(d)[1] for _, d in runs)
+                  else "vertical stress p (kPa)")
     ax.set_ylabel("void index $I_v$")
     finish(fig, ax, path)
 
