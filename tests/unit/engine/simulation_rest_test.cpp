@@ -52,13 +52,14 @@ TEST(SimulationRest, PlateletDroppedOnTheFloorRestsFlat) {
   EXPECT_LT(sim.velocities()[0].norm(), 1e-12);
 }
 
-// A tilted platelet just off a side wall (gap d_m + 1e-6 nm, not touching) is pushed down by
-// the top wall, which moves 0.05 nm per step, onto the floor, and the wall then stops. Righting it
-// widens its footprint towards the side wall. The wall-approach cap once scaled every such motion
-// to the spring compression under the platelet's weight (~1e-7 nm), so the platelet stayed where it
-// was and carried the whole top-wall load without passing it on to the floor: the quick and paper
-// runs' p_bottom ~ 1e-3 kPa under 1 MPa. Now the cap uses the load pushing the body, and after the
-// wall stops the floor carries what the top wall applies.
+// A tilted platelet just off a side wall (gap d_m + 1e-6 nm, not touching) is pushed down
+// onto the floor by the top wall, a load-controlled piston that then stops. Righting the
+// platelet widens its footprint towards the side wall. The wall-approach cap once scaled
+// every such motion to the spring compression under the platelet's weight (~1e-7 nm), so
+// the platelet stayed where it was and carried the whole top-wall load without passing it
+// on: the quick and paper runs' p_bottom ~ 1e-3 kPa under 1 MPa (here the platelet stayed
+// 34 nm above the floor with 60 nN on it). Now the cap uses the load pushing the body, and
+// the floor carries what the top wall applies.
 TEST(SimulationRest, TopWallLoadReachesTheFloorThroughAPlateletBesideASideWall) {
   SimulationParams params;
   params.interaction.normalStiffness = 600e3;  // 600 N/m [pN/nm], as the scenarios use
@@ -66,7 +67,8 @@ TEST(SimulationRest, TopWallLoadReachesTheFloorThroughAPlateletBesideASideWall) 
   const double dm = params.interaction.mechanicalGap;
   const Quat tilt(Eigen::AngleAxisd(3.0 * M_PI / 180.0, Vec3::UnitY()));
   Configuration c = onePlatelet(0.0, tilt);
-  const std::vector<Vec3>& body = geometry::paperTemplates()[3].vertices();
+  const std::vector<geometry::Prism> templates = geometry::paperTemplates();
+  const std::vector<Vec3>& body = templates[3].vertices();
   double minX = 1e300, minZ = 1e300, maxZ = -1e300;
   for (const Vec3& v : body) {
     const Vec3 x = tilt * v;
@@ -77,15 +79,12 @@ TEST(SimulationRest, TopWallLoadReachesTheFloorThroughAPlateletBesideASideWall) 
   c.positions[0] = Vec3(dm + 1e-6 - minX, 1400.0, 10.0 + dm - minZ);
   c.box.upper.z() = c.positions[0].z() + maxZ + dm + 0.5;  // 0.5 nm from touching
   Simulation sim(geometry::paperTemplates(), c, params);
-  // A load-controlled piston: down by 0.05 nm per step while it presses with less than
-  // 20 nN, until the floor carries half of that; then held still.
-  int steps = 0;
-  for (; steps < 20000 && sim.stats().wallForce[4] < 1e4; ++steps)
-    sim.step(sim.stats().wallForce[5] < 2e4 ? -0.05 : 0.0);
-  ASSERT_LT(steps, 20000) << "the load never reached the floor";
+  // A load-controlled piston: 4000 steps of moving down by 0.05 nm whenever it presses with
+  // less than 20 nN; then held still for 3000 steps.
+  for (int k = 0; k < 4000; ++k) sim.step(sim.stats().wallForce[5] < 2e4 ? -0.05 : 0.0);
   for (int k = 0; k < 3000; ++k) sim.step();
   const double top = sim.stats().wallForce[5], floor = sim.stats().wallForce[4];
-  EXPECT_GT(top, 1e3) << "the top wall must press the platelet [pN]";
+  EXPECT_GT(top, 2e4) << "the top wall must press the platelet [pN]";
   EXPECT_NEAR(floor, top, 1e-3 * top) << "the floor must carry the top wall's load";
   EXPECT_NEAR(std::abs(sim.configuration().normal(0).z()), 1.0, 1e-6) << "pressed flat";
   EXPECT_LT(sim.stats().maxForceRatio, 1e-3);
@@ -98,10 +97,12 @@ TEST(SimulationRest, TopWallLoadReachesTheFloorThroughAPlateletBesideASideWall) 
 // run, 63 of 500 platelets were that close to a side wall at the end of sedimentation).
 TEST(SimulationRest, APlateletBesideASideWallFallsLikeAFreeOne) {
   SimulationParams params;
+  params.integrator.nearStepFraction = 1.0;  // as the scenarios: contacts within 1.8 nm
   const double dm = params.interaction.mechanicalGap;
   const Quat flat = Quat::Identity();
   double minX = 1e300;
-  for (const Vec3& v : geometry::paperTemplates()[3].vertices()) minX = std::min(minX, v.x());
+  const std::vector<geometry::Prism> templates = geometry::paperTemplates();
+  for (const Vec3& v : templates[3].vertices()) minX = std::min(minX, v.x());
   Configuration beside = onePlatelet(1000.0, flat), free = onePlatelet(1000.0, flat);
   beside.positions[0].x() = dm + 0.1 - minX;  // 0.1 nm from touching the x = 0 wall
   Simulation a(geometry::paperTemplates(), beside, params);
