@@ -37,6 +37,7 @@ namespace claydem::physics {
 namespace {
 
 constexpr double kMaxPhi0 = 40.0;
+constexpr double kNegligiblePhi0 = 1e-100;  // below: the double layer is exactly zero
 // Below this potential the integrand is 2 - (a^2 + b^2)/6 up to O(phi^4) ~ 1e-12 terms,
 // whose integral is < 3e-4 kPhiLow^4 = 3e-16 absolute: integrated in closed form.
 constexpr double kPhiLow = 1e-3;
@@ -283,7 +284,11 @@ PoissonBoltzmannTable::PoissonBoltzmannTable(double phi0) : phi0_(phi0) {
   }
   asymptoteAmplitude_ = 8.0 * std::tanh(0.25 * phi0);
   zetaStar_ = 2.0 * std::exp(-0.5 * phi0);
-  if (phi0 == 0) return;  // zetaMax_ = 0: every lookup takes the (zero) closed form
+  // zetaMax_ = 0: every lookup takes the closed form, zero for phi0 = 0. So does a phi0 so
+  // small that cosh(phi_m) - 1 <= phi0^2 / 2 underflows (fuzz finding 5, docs/hardening.md:
+  // psi0 = 7.6e-304 V made the table's nodes 0/0 and the force NaN). Below 1e-100 the
+  // pressure is under 1e-200 n k T, nothing against any other force in the pair.
+  if (phi0 < kNegligiblePhi0) return;
 
   // Segments. b = 2^-m is the largest power of two <= min(zeta*, 1).
   const int m = std::max(0, static_cast<int>(std::ceil(-std::log2(zetaStar_))));

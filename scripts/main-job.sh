@@ -9,6 +9,12 @@ cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 scripts/build.sh
 out="${1:-out/quick}"
+# OpenMP threads wait passively unless the caller says otherwise: with libgomp's default
+# spinning, a 2-thread run on 2 cores that also run something else waits for the other
+# thread's time slice in every parallel region (docs/PERFORMANCE.md). Measured on
+# 2026-12-17: the quick run took 541 s with spinning waits beside a 2-job compile, against
+# 72 s alone.
+export OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-passive}"
 build/tools/claydem run scenarios/quickstart.yaml --out "$out/run" --force
 /usr/bin/python3 tools/plot/plot_run.py "$out/run" --out "$out/run"
 build/tools/claydem pair scenarios/pairs/quick.yaml --out "$out/pair"

@@ -275,6 +275,26 @@ TEST(PoissonBoltzmannTable, DebyeHueckelLimitForSmallPhi0) {
   EXPECT_NEAR(deviation[1] / deviation[0], 4.0, 0.05);  // it is the O(phi0^2) term
 }
 
+// Fuzz finding 5 (docs/hardening.md): psi0 = 7.6e-304 V, phi0 ~ 3.5e-302, made the table's
+// nodes 0/0 and the double-layer force NaN. Below 1e-100 the table is the phi0 = 0 one:
+// finite everywhere, with c and its tails under phi0^2 (here exactly 0 or subnormal).
+TEST(PoissonBoltzmannTable, NegligiblePotentialGivesAFiniteZeroTable) {
+  for (const double phi0 : {0.0, 3.5e-302, 1e-200, 1e-101}) {
+    const PoissonBoltzmannTable table(phi0);
+    for (double zeta = 0.0; zeta <= 30.0; zeta += 0.37) {
+      const double phi = table.midplanePotential(zeta);
+      ASSERT_TRUE(std::isfinite(phi)) << phi0 << " " << zeta;
+      ASSERT_LE(phi, phi0 == 0 ? 0.0 : 8.0 * phi0) << phi0 << " " << zeta;
+      for (const double t : table.tails(zeta)) {
+        ASSERT_TRUE(std::isfinite(t) && t >= 0 && t <= 1e-199) << phi0 << " " << zeta;
+      }
+    }
+  }
+  // Just above the threshold the table is a real one and still tracks Debye-Hueckel.
+  const PoissonBoltzmannTable small(1e-99);
+  EXPECT_NEAR(small.midplanePotential(2.0) / (1e-99 / std::cosh(2.0)), 1.0, 1e-9);
+}
+
 TEST(PoissonBoltzmannTable, AgreesWithShootingTheOdeFromTheMidPlane) {
   // The "direct solve at phi0 = 2 and 7.92": integrate phi'' = sinh(phi) from
   // phi(0) = phi_m, phi'(0) = 0 and require phi(zeta) = phi0.
