@@ -115,12 +115,17 @@ def stress_of(data):
     return data["p_kPa"], False
 
 
+def stress_label(runs):
+    """The x label: the applied stress if any run has load-step targets, else p."""
+    if any(stress_of(data)[1] for _, data in runs):
+        return "applied vertical stress (kPa)"
+    return "vertical stress p (kPa)"
+
+
 def plot_e_logp(runs, path):
     fig, ax = plt.subplots(figsize=(6, 4.5))
-    any_target = False
     for i, (label, data) in enumerate(runs):
         stress, targeted = stress_of(data)
-        any_target = any_target or targeted
         x, y = finite_pairs(stress, data["e"], positive_x=True)
         plot_series(ax, x, y, label=label, **style(i))
         if targeted:
@@ -129,7 +134,7 @@ def plot_e_logp(runs, path):
                 ax.plot(x, y, linestyle="none", marker="o", markersize=5, markerfacecolor="none",
                         color=f"C{i % 10}", label=f"{label}: measured p (top wall)")
     ax.set_xscale("log")
-    ax.set_xlabel("applied vertical stress (kPa)" if any_target else "vertical stress p (kPa)")
+    ax.set_xlabel(stress_label(runs))
     ax.set_ylabel("void ratio e")
     finish(fig, ax, path)
 
@@ -151,8 +156,7 @@ def plot_iv_logp(runs, path):
     ax.plot(grid, burland_icl(grid), color="black", linestyle="--", linewidth=1.2,
             label="ICL (Burland 1990)")
     ax.set_xscale("log")
-    ax.set_xlabel("applied vertical stress (kPa)" if any(stress_of(d)[1] for _, d in runs)
-                  else "vertical stress p (kPa)")
+    ax.set_xlabel(stress_label(runs))
     ax.set_ylabel("void index $I_v$")
     finish(fig, ax, path)
 

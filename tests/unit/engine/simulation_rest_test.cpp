@@ -78,7 +78,7 @@ TEST(SimulationRest, TopWallLoadReachesTheFloorThroughAPlateletBesideASideWall) 
   }
   c.positions[0] = Vec3(dm + 1e-6 - minX, 1400.0, 10.0 + dm - minZ);
   c.box.upper.z() = c.positions[0].z() + maxZ + dm + 0.5;  // 0.5 nm from touching
-  Simulation sim(geometry::paperTemplates(), c, params);
+  Simulation sim(templates, c, params);
   // A load-controlled piston: 4000 steps of moving down by 0.05 nm whenever it presses with
   // less than 20 nN; then held still for 3000 steps.
   for (int k = 0; k < 4000; ++k) sim.step(sim.stats().wallForce[5] < 2e4 ? -0.05 : 0.0);
@@ -105,8 +105,8 @@ TEST(SimulationRest, APlateletBesideASideWallFallsLikeAFreeOne) {
   for (const Vec3& v : templates[3].vertices()) minX = std::min(minX, v.x());
   Configuration beside = onePlatelet(1000.0, flat), free = onePlatelet(1000.0, flat);
   beside.positions[0].x() = dm + 0.1 - minX;  // 0.1 nm from touching the x = 0 wall
-  Simulation a(geometry::paperTemplates(), beside, params);
-  Simulation b(geometry::paperTemplates(), free, params);
+  Simulation a(templates, beside, params);
+  Simulation b(templates, free, params);
   for (int k = 0; k < 300; ++k) {
     a.step();
     b.step();
