@@ -9,6 +9,7 @@ add_library(claydem_geometry
   bands.cpp
   bullet_hull.cpp
   prism_distance.cpp
+  contact_region.cpp
   aabb_tree.cpp
 )
 target_include_directories(claydem_geometry PUBLIC ${PROJECT_SOURCE_DIR})

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "geometry/bands.hpp"
+#include "geometry/contact_region.hpp"
 #include "geometry/pair_frame.hpp"
 #include "physics/laws/double_layer.hpp"
 #include "physics/laws/separation_floor.hpp"
@@ -19,6 +20,16 @@ const char* toString(Integration integration) {
       return "exact";
     case Integration::Bands:
       return "bands";
+  }
+  return "?";
+}
+
+const char* toString(ContactPoint point) {
+  switch (point) {
+    case ContactPoint::Region:
+      return "region";
+    case ContactPoint::ClosestPoints:
+      return "closest_points";
   }
   return "?";
 }
@@ -167,13 +178,24 @@ PairCore evaluateCore(const PlacedPrism& platelet1, const PlacedPrism& platelet2
   if (core.overlap > 0) {
     core.contactNormal = closest.normal;
     core.contactPoint = 0.5 * (closest.pointOn1 + closest.pointOn2);
-    if (below(frame.theta, params.parallelTolerance) && !frame.overlap.empty()) {
-      // Near-parallel facets: GJK's closest points are arbitrary on parallel faces; use the
-      // mid-plane normal and the centroid of I (SPEC 8).
-      core.contactNormal = frame.z;
+    const bool nearParallel =
+        below(frame.theta, params.parallelTolerance) && !frame.overlap.empty();
+    if (params.contactPoint == ContactPoint::Region) {
+      // The centroid of the overlap of the two prisms inflated by d_m / 2
+      // (geometry/contact_region.hpp): GJK's closest points are arbitrary along an edge lying
+      // on a face and over nearly parallel facets, and jump between the ends of that edge
+      // from step to step (docs/physics.md, "Contact point"). For parallel facets it is the
+      // centroid of I on the mid-plane (SPEC 8).
+      const geometry::ContactRegion region = geometry::contactRegion(
+          prism1, platelet1.pose, prism2, platelet2.pose, 0.5 * params.mechanicalGap);
+      if (region.valid) core.contactPoint = region.centroid;
+    } else if (nearParallel) {
       const Vec2 centre = geometry::centroid(frame.overlap);
       core.contactPoint = frame.toWorld(centre.x(), centre.y());
     }
+    // Near-parallel facets: GJK's normal is one facet's or the other's; use the mid-plane
+    // normal (SPEC 8).
+    if (nearParallel) core.contactNormal = frame.z;
   }
   return core;
 }

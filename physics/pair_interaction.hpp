@@ -17,6 +17,16 @@
 
 namespace claydem::physics {
 
+// Where the mechanical contact force acts (docs/physics.md, "Contact point").
+enum class ContactPoint {
+  Region,         // centroid of the overlap of the prisms inflated by d_m / 2 (default)
+  ClosestPoints,  // SPEC 8 literally: midpoint of the closest points, centroid of I below
+                  // parallel_tolerance. The force is then the gradient of K_n u_n^2 / 2 away
+                  // from the parallel rule (energy tests), but the point jumps along an edge
+                  // lying on a face.
+};
+const char* toString(ContactPoint point);
+
 enum class Integration {
   Exact,  // the N_x -> infinity limit of the band scheme, closed forms per piece (default)
   Bands,  // the paper's N_x equal bands (paper Eq. 1, 9)
@@ -33,8 +43,8 @@ struct InteractionParams {
   double skipVdwFrom = -1;           // skip vdW for theta in [from, to] [rad]; < 0: never
   double skipVdwTo = -1;
   double parallelTolerance =
-      0.5 * 0.017453292519943295;  // below this theta the contact uses
-                                   // the mid-plane normal and the centroid of I [rad]
+      0.5 * 0.017453292519943295;  // below this theta the contact uses the mid-plane
+                                   // normal (and, with ClosestPoints, the centroid of I) [rad]
   // Mechanical contact: K_n from the modulus (or given directly), SPEC 8.
   double contactModulus = 10.0;   // E [MPa] (Table 1: 10 MPa)
   double normalStiffness = 0;     // K_n [pN/nm]; > 0 overrides the modulus (Fig. 9: 60 N/m)
@@ -42,6 +52,7 @@ struct InteractionParams {
   double friction = 0.5;          // mu (Table 1)
   double rollingFriction = 0.15;  // mu_r (Table 1)
   ContactRadius contactRadius = ContactRadius::EqualVolumeSphere;
+  ContactPoint contactPoint = ContactPoint::Region;
 };
 
 struct PlacedPrism {

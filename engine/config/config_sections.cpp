@@ -37,6 +37,8 @@ constexpr physics::Integration kIntegrations[] = {physics::Integration::Exact,
 constexpr physics::ContactRadius kContactRadii[] = {physics::ContactRadius::EqualVolumeSphere,
                                                     physics::ContactRadius::HalfThickness,
                                                     physics::ContactRadius::EqualAreaDisc};
+constexpr physics::ContactPoint kContactPoints[] = {physics::ContactPoint::Region,
+                                                    physics::ContactPoint::ClosestPoints};
 
 template <class Enum, size_t N>
 Enum valueOf(const Enum (&values)[N], std::string_view name, Enum fallback) {
@@ -302,9 +304,9 @@ physics::InteractionParams readInteraction(const YAML::Node& node, const std::st
 
   const YAML::Node contact = findKey(node, "contact");
   const std::string contactPath = joinKeyPath(path, "contact");
-  diagnostics.checkKeys(
-      contact, contactPath,
-      {"modulus", "normal_stiffness", "stiffness_ratio", "friction", "rolling_friction", "radius"});
+  diagnostics.checkKeys(contact, contactPath,
+                        {"modulus", "normal_stiffness", "stiffness_ratio", "friction",
+                         "rolling_friction", "radius", "point"});
   if (isMapOrAbsent(contact)) {
     SectionReader contactReader(contact, contactPath, diagnostics);
     contactReader.positive("modulus", Dimension::Pressure, params.contactModulus);
@@ -320,6 +322,11 @@ physics::InteractionParams readInteraction(const YAML::Node& node, const std::st
                                {"equal_volume_sphere", "half_thickness", "equal_area_disc"},
                                std::string(physics::toString(params.contactRadius)))) {
       params.contactRadius = valueOf(kContactRadii, *radius, params.contactRadius);
+    }
+    if (const std::optional<std::string> point =
+            diagnostics.choice(contact, "point", contactPath, {"region", "closest_points"},
+                               std::string(physics::toString(params.contactPoint)))) {
+      params.contactPoint = valueOf(kContactPoints, *point, params.contactPoint);
     }
   }
   return params;
@@ -369,6 +376,7 @@ YAML::Node describeInteraction(const physics::InteractionParams& params) {
   contact["friction"] = shortest(params.friction);
   contact["rolling_friction"] = shortest(params.rollingFriction);
   contact["radius"] = std::string(physics::toString(params.contactRadius));
+  contact["point"] = std::string(physics::toString(params.contactPoint));
   node["contact"] = contact;
   return node;
 }

@@ -30,7 +30,9 @@ How each part is computed
   theta -> 0 limit automatically), applied at the band centre.
 - Large-angle cuboid (SPEC 6): box E + a eA + b eF + c eI; analytic along the axis with the
   largest rate of h, 2D graded Gauss-Legendre over the other two.
-- SPEC 7 cut-off gap and range; SPEC 8 normal contact as documented in docs/physics.md.
+- SPEC 7 cut-off gap and range; SPEC 8 normal contact as documented in docs/physics.md: its
+  point is the centroid of the overlap of the prisms inflated by d_m / 2, found by vertex
+  enumeration (every triple of their half-space planes).
 """
 import math
 import sys
@@ -437,6 +439,55 @@ def prism_distance(P, Q):
     return d, best[1], best[2], degenerate
 
 
+def contact_region_centroid(P, Q, by):
+    """Centroid of the overlap of the two prisms inflated by `by` (facets and edges moved out
+    by it), or None if it has no volume. Vertex enumeration: every triple of the 2 (k + 2)
+    half-space planes, solved and kept if inside all of them; each plane's vertices, ordered
+    by angle, form a face; volume and centroid from tetrahedra on the faces."""
+    planes = []
+    for P_ in (P, Q):
+        for idx, n in P_.faces:
+            planes.append((n, n @ P_.verts[idx[0]] + by))
+    N = np.array([n for n, _ in planes])
+    D = np.array([d for _, d in planes])
+    scale = 1e-9 * (1.0 + np.abs(D).max())
+    pts = []
+    m = len(planes)
+    for i in range(m):
+        for j in range(i + 1, m):
+            for k in range(j + 1, m):
+                A = N[[i, j, k]]
+                if abs(np.linalg.det(A)) < 1e-9:
+                    continue
+                x = np.linalg.solve(A, D[[i, j, k]])
+                if np.all(N @ x <= D + scale):
+                    if not any(np.linalg.norm(x - y) < 1e-7 for y in pts):
+                        pts.append(x)
+    if len(pts) < 4:
+        return None
+    pts = np.array(pts)
+    ref = pts.mean(axis=0)
+    vol6 = 0.0
+    mom = np.zeros(3)
+    for n, d in planes:
+        on = pts[np.abs(pts @ n - d) <= scale * 10]
+        if len(on) < 3:
+            continue
+        c = on.mean(axis=0)
+        u = np.cross(n, [1.0, 0, 0] if abs(n[0]) < 0.9 else [0, 1.0, 0])
+        u /= np.linalg.norm(u)
+        w = np.cross(n, u)
+        on = on[np.argsort(np.arctan2((on - c) @ w, (on - c) @ u))]
+        for a in range(1, len(on) - 1):
+            t = np.array([on[0], on[a], on[a + 1]]) - ref
+            v6 = t[0] @ np.cross(t[1], t[2])
+            vol6 += v6
+            mom += v6 * t.sum(axis=0)
+    if not vol6 > 0:
+        return None
+    return ref + mom / (4.0 * vol6)
+
+
 # ----------------------------------------------------------------------------- input
 def _sweep(v):
     if isinstance(v, dict):
@@ -491,6 +542,7 @@ class Config:
         self.kn_direct = (quantity(c["normal_stiffness"], "stiffness")
                           if "normal_stiffness" in c else None)
         self.radius_mode = str(c.get("radius", "equal_volume_sphere"))
+        self.contact_point = str(c.get("point", "region"))
         # medium derived quantities
         n = self.conc * N_AVOGADRO                      # 1/m^3
         kT = K_B * self.T
@@ -878,17 +930,25 @@ class Snapshot:
             R1, R2 = radius(self.P1), radius(self.P2)
             Kn = 2.0 * cfg.modulus * (R1 * R2 / (R1 + R2)) * 1e-9        # N/m
         un = cfg.dm - dn
-        if self.theta < cfg.parallel_tol and len(self.I) >= 3:
-            # SPEC 8 near-parallel rule; without facing facets (I empty) the closest points
-            # are used as at any other angle
+        # The contact point: the centroid of the overlap of the prisms inflated by d_m / 2
+        # (docs/physics.md, "Contact point"); the centroid of I for parallel facets.
+        near_parallel = self.theta < cfg.parallel_tol and len(self.I) >= 3
+        if cfg.contact_point == "region":
+            region = contact_region_centroid(self.P1, self.P2, 0.5 * cfg.dm)
+        elif cfg.contact_point == "closest_points":
+            region = self.point(self.Icx, self.Icy) if near_parallel else None
+        else:
+            raise ValueError(cfg.contact_point)
+        if near_parallel:
+            # SPEC 8 near-parallel rule for the normal; without facing facets (I empty) the
+            # closest points give it, as at any other angle
             nc = self.ez
-            p = self.point(self.Icx, self.Icy)
         else:
             if pa is None:
                 raise ValueError("overlapping solids at theta >= parallel_tolerance: the EPA "
-                                 "witness points are not defined by SPEC; not supported")
+                                 "normal is not computed here; not supported")
             nc = (pa - pb) / np.linalg.norm(pa - pb)
-            p = 0.5 * (pa + pb)
+        p = region if region is not None else 0.5 * (pa + pb)
         F = Kn * un * 1e-9 * nc
         M1 = np.cross(p - self.P1.c, F) * 1e-9
         M2 = np.cross(p - self.P2.c, -F) * 1e-9

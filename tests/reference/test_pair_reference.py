@@ -176,6 +176,13 @@ CASES = [
     case("cuboid over platelet 2's rim: footprint fraction 0-0.21", plate(C5, "60 nm"),
          plate(B7, "60 nm"), [80, 85, 90], [1, 3], offset=[0.27, 0],
          interaction={"integration": "exact"}),
+    case("edge on a face, closest points not unique: the contact region's centroid",
+         plate(A4, "50 nm"), plate(B7, "60 nm"), [90, 45], [0.3, 0.8], spin="0 deg",
+         interaction={"integration": "exact"}),
+    case("edge on a face, contact at the closest points (SPEC 8 literally)",
+         plate(A4, "50 nm"), plate(B7, "60 nm"), [0, 0.3, 45], [0.3, 0.8], spin="10 deg",
+         offset=[0.02, 0.01],
+         interaction={"integration": "exact", "contact": {"point": "closest_points"}}),
     case("bands 1", plate(C5, "50 nm"), plate(B7, "60 nm"), [0.3, 10], [0.9],
          spin="290 deg", interaction={"integration": "bands", "bands": 1}),
     case("bands 300", plate(C5, "50 nm"), plate(B7, "60 nm"), [2, 10], [0.9],
@@ -354,7 +361,8 @@ def design_checks(name, cfg, rows):
         tag = "theta %g gap %g" % (r["theta_deg"], r["gap_nm"])
         if abs(s.dn - cfg.cutoff) < 1e-3:
             problems.append("%s: d_n %.6f nm at the cut-off" % (tag, s.dn))
-        if s.dn < cfg.dm - 1e-9 and s.theta >= cfg.parallel_tol and s.degenerate:
+        if (cfg.contact_point == "closest_points" and s.dn < cfg.dm - 1e-9
+                and s.theta >= cfg.parallel_tol and s.degenerate):
             problems.append("%s: contact closest points are not unique" % tag)
         if abs(s.theta - cfg.parallel_tol) < 1e-6 or abs(s.theta - cfg.switch) < 1e-6:
             problems.append("%s: theta at a switch angle" % tag)

@@ -166,7 +166,12 @@ inline physics::InteractionParams decodeInteraction(ByteReader& in) {
   p.stiffnessRatio = in.positive(0.5, 5.0);
   p.friction = in.u8() % 8 == 0 ? 0.0 : in.positive(0.05, 2.0);
   p.rollingFriction = in.u8() % 8 == 0 ? 0.0 : in.positive(0.01, 1.0);
-  p.contactRadius = static_cast<physics::ContactRadius>(in.u8() % 3);
+  // One byte for the contact radius and, since 2026-12-17, the contact point (so that the
+  // saved inputs still decode to the same platelets and placement).
+  const std::uint8_t contact = in.u8();
+  p.contactRadius = static_cast<physics::ContactRadius>(contact % 3);
+  p.contactPoint =
+      (contact / 3) % 2 ? physics::ContactPoint::ClosestPoints : physics::ContactPoint::Region;
   return p;
 }
 
@@ -364,7 +369,7 @@ inline std::string checkPairKernels(std::string_view bytes, KernelReach* reach =
         "convention %d\n"
         "interaction: %s, bands %d, cutoff %.17g, d_m %.17g, switch %.17g, skip_dl %.17g, "
         "skip_vdw [%.17g %.17g], parallel %.17g, E %.17g, K_n %.17g, xi %.17g, mu %.17g, "
-        "mu_r %.17g, radius %d\n"
+        "mu_r %.17g, radius %d, point %s\n"
         "distance %.17g, valid %d, normal (%.17g %.17g %.17g)\n",
         p1.edgeCount(), p1.polygon().area(), p1.thickness(), p2.edgeCount(), p2.polygon().area(),
         p2.thickness(), pose1.position.x(), pose1.position.y(), pose1.position.z(),
@@ -376,8 +381,8 @@ inline std::string checkPairKernels(std::string_view bytes, KernelReach* reach =
         params.cutoff, params.mechanicalGap, params.vdwSwitchAngle, params.skipDoubleLayerAbove,
         params.skipVdwFrom, params.skipVdwTo, params.parallelTolerance, params.contactModulus,
         params.normalStiffness, params.stiffnessRatio, params.friction, params.rollingFriction,
-        static_cast<int>(params.contactRadius), cp.distance, cp.valid, cp.normal.x(), cp.normal.y(),
-        cp.normal.z());
+        static_cast<int>(params.contactRadius), physics::toString(params.contactPoint), cp.distance,
+        cp.valid, cp.normal.x(), cp.normal.y(), cp.normal.z());
   }
   if (!cp.valid) return {};  // reported as a failure, never silently wrong (bullet_hull.hpp)
   const double extent =

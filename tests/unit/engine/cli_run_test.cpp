@@ -166,23 +166,29 @@ TEST(CliRunCompression, VoidRatioFallsWhileCoordinationAndFabricRise) {
   ASSERT_EQ(runCli("run " + std::string(CLAYDEM_SOURCE_DIR) +
                    "/tests/support/run/compression.yaml --out " + dir.string()),
             0);
-  const auto c = columns(slurp(dir / "compression.csv"),
-                         {"p_kPa", "e", "CN", "IF", "szz_kPa", "p_bottom_kPa"});
+  const auto c = columns(
+      slurp(dir / "compression.csv"),
+      {"p_kPa", "e", "CN", "IF", "szz_kPa", "p_bottom_kPa", "mean_force_ratio", "max_force_ratio"});
   ASSERT_EQ(c[0].size(), 4u);
   for (std::size_t k = 1; k < c[0].size(); ++k) {
     EXPECT_GT(c[0][k], c[0][k - 1]) << "p rises";
     EXPECT_LT(c[1][k], c[1][k - 1]) << "e falls";
   }
-  // Measured (docs/engine.md, "The load sink"): C_N 3.05 -> 4.15, I_F 0.42 -> 0.66,
-  // e 6.0 -> 3.7.
+  // Measured (docs/engine.md, "Contact points"): C_N 3.15 -> 4.05-4.4, I_F 0.42 ->
+  // 0.56-0.67, e 6.1 -> 3.7-4.3.
   EXPECT_GT(c[2].back(), c[2].front() + 0.1) << "C_N rises";
   EXPECT_GT(c[3].back(), c[3].front() + 0.1) << "I_F rises";
   // At 1 MPa the load reaches the floor, and the top wall's stress and the contact
-  // (Love-Weber) stress agree within 30-40 % (measured: p_bottom/p = 0.98,
-  // sigma_zz/p = 1.00, mean ratio 0.025, max ratio 0.29).
+  // (Love-Weber) stress agree within 30-40 % (measured: p_bottom/p = 1.000, sigma_zz/p = 1.00).
   EXPECT_GT(c[5].back(), 0.7 * c[0].back()) << "the floor carries the load";
   EXPECT_GT(c[4].back(), 0.7 * c[0].back());
   EXPECT_LT(c[4].back(), 1.4 * c[0].back());
+  // And the bed is in equilibrium there: mean ratio 2e-5 and 2.7e-6 measured with two
+  // builds (rounding differs). With the contact at the closest points, which jump along
+  // edges lying on faces, the bodies never came to rest: 0.025 (docs/engine.md, "Contact
+  // points"). The largest per-body ratio is one platelet's, 5e-5 to 0.11 in those builds,
+  // too erratic to test.
+  EXPECT_LT(c[6].back(), 1e-3) << "mean unbalanced-force ratio";
   fs::remove_all(dir);
 }
 

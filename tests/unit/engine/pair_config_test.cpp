@@ -47,6 +47,7 @@ void expectSameInteraction(const physics::InteractionParams& a,
   EXPECT_EQ(a.friction, b.friction);
   EXPECT_EQ(a.rollingFriction, b.rollingFriction);
   EXPECT_EQ(a.contactRadius, b.contactRadius);
+  EXPECT_EQ(a.contactPoint, b.contactPoint);
 }
 
 // Emits the description as text and reads it back, as a run folder's reader would.
@@ -103,7 +104,8 @@ TEST(ConfigSections, ReadsEveryKeyInInternalUnits) {
       "    stiffness_ratio: 2.5\n"
       "    friction: 0.4\n"
       "    rolling_friction: 0.1\n"
-      "    radius: equal_area_disc\n");
+      "    radius: equal_area_disc\n"
+      "    point: closest_points\n");
   Diagnostics diagnostics("in.yaml");
   const physics::MediumParams medium = readMedium(findKey(root, "medium"), "medium", diagnostics);
   const physics::InteractionParams interaction =
@@ -131,6 +133,7 @@ TEST(ConfigSections, ReadsEveryKeyInInternalUnits) {
   EXPECT_EQ(interaction.friction, 0.4);
   EXPECT_EQ(interaction.rollingFriction, 0.1);
   EXPECT_EQ(interaction.contactRadius, physics::ContactRadius::EqualAreaDisc);
+  EXPECT_EQ(interaction.contactPoint, physics::ContactPoint::ClosestPoints);
 }
 
 TEST(ConfigSections, DescriptionOfTheDefaults) {
@@ -156,7 +159,8 @@ TEST(ConfigSections, DescriptionOfTheDefaults) {
             "  stiffness_ratio: 2\n"
             "  friction: 0.5\n"
             "  rolling_friction: 0.15\n"
-            "  radius: equal_volume_sphere");
+            "  radius: equal_volume_sphere\n"
+            "  point: region");
 }
 
 TEST(ConfigSections, DescriptionReadsBackToTheSameDefaults) {
@@ -194,6 +198,7 @@ TEST(ConfigSections, DescriptionReadsBackBitwiseForAwkwardValues) {
   interaction.friction = 0.0;
   interaction.rollingFriction = 0.3;
   interaction.contactRadius = physics::ContactRadius::HalfThickness;
+  interaction.contactPoint = physics::ContactPoint::ClosestPoints;
   expectSameInteraction(interactionRoundTrip(interaction), interaction);
 
   const YAML::Node text = describeInteraction(interaction);
@@ -201,6 +206,7 @@ TEST(ConfigSections, DescriptionReadsBackBitwiseForAwkwardValues) {
   EXPECT_EQ(text["skip_vdw_between"][1].Scalar(), "77 deg");
   EXPECT_EQ(text["contact"]["normal_stiffness"].Scalar(), "60 N/m");
   EXPECT_EQ(text["contact"]["radius"].Scalar(), "half_thickness");
+  EXPECT_EQ(text["contact"]["point"].Scalar(), "closest_points");
   EXPECT_EQ(describeMedium(medium)["concentration"].Scalar(), "0.0123 mol/L");
   EXPECT_EQ(describeMedium(medium)["hamaker"].Scalar(), "22.1 zJ");  // not 2.2100000000000002e-20 J
   EXPECT_EQ(describeMedium(medium)["surface_potential"].Scalar(), "123.4567 mV");
@@ -232,7 +238,8 @@ TEST(ConfigSections, EveryRangeErrorIsReported) {
       "    rolling_friction: -1\n"      // 21
       "    radius: sphere\n"            // 22
       "    modulus: 10\n"               // 23: 10 Pa, valid
-      "    moduls: 10 MPa\n");          // 24
+      "    moduls: 10 MPa\n"            // 24
+      "    point: centroid\n");         // 25
   Diagnostics diagnostics("s.yaml");
   const physics::MediumParams medium = readMedium(findKey(root, "medium"), "medium", diagnostics);
   const physics::InteractionParams interaction =
@@ -277,7 +284,9 @@ TEST(ConfigSections, EveryRangeErrorIsReported) {
             "s.yaml:21:23: interaction.contact.rolling_friction: must be >= 0, got \"-1\" "
             "(expected a number, e.g. \"0.5\")\n"
             "s.yaml:22:13: interaction.contact.radius: unknown value \"sphere\" (expected one "
-            "of equal_volume_sphere, half_thickness, equal_area_disc)\n");
+            "of equal_volume_sphere, half_thickness, equal_area_disc)\n"
+            "s.yaml:25:12: interaction.contact.point: unknown value \"centroid\" (expected one "
+            "of region, closest_points)\n");
   // Rejected values leave the defaults in place; the valid one is taken.
   EXPECT_EQ(medium.valence, 1.0);
   EXPECT_EQ(interaction.bands, 8);

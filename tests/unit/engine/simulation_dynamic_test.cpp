@@ -275,6 +275,11 @@ EnergyRun energyRun(const std::vector<geometry::Prism>& prisms, const Cloud& clo
   params.interaction.skipVdwTo = 0.5 * kPi;
   params.interaction.friction = 0;
   params.interaction.rollingFriction = 0;
+  // The contact force is the gradient of K_n u_n^2 / 2 only when it acts on the line through
+  // the closest points (SPEC 8 literally). The default point, the centroid of the inflated
+  // overlap, is continuous but not conservative, like SPEC 8's centroid of I for near-parallel
+  // facets (docs/physics.md, "Contact point").
+  params.interaction.contactPoint = physics::ContactPoint::ClosestPoints;
   const auto start = std::chrono::steady_clock::now();
   Simulation sim(prisms, cloud.config, params);
   setMotion(sim, cloud);

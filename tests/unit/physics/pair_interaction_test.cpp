@@ -123,11 +123,27 @@ TEST(PairInteraction, NormalContactFollowsTheCutoffGapAndTheParallelRule) {
   const PairForces f = evaluate(s, flat, pose2, medium, params);
   EXPECT_NEAR(f.mechanical.force.z(), 60e3 * 0.3, 1e-9 * 60e3 * 0.3);
   EXPECT_NEAR(f.mechanical.force.head<2>().norm(), 0, 1e-12);
-  // Inclined beyond the tolerance: GJK's normal (vertex on face: +z) at the lowest vertex.
+  // Inclined beyond the tolerance: GJK's normal (vertex on face: +z). The force acts in the
+  // small overlap of the inflated solids at the lowest vertex (0.7 nm above the face, each
+  // inflated by 0.5 nm): between z = 0.2 and 0.5 nm, within a few nm of the vertex.
   const Pose tilted = engine::platelet1Pose(s.p1, 5 * kDeg, 0.3, Vec2(-150, 0), 0.7);
   const PairForces g = evaluate(s, tilted, pose2, medium, params);
   EXPECT_NEAR(g.mechanical.force.z(), 60e3 * 0.3, 1e-6 * 60e3 * 0.3);
-  EXPECT_NEAR(g.mechanical.reference.z(), 0.35, 1e-6);  // midway between vertex and face
+  Vec3 lowest = Vec3::Constant(INFINITY);
+  for (const Vec3& v : s.p1.vertices()) {
+    const Vec3 x = tilted.toWorld(v);
+    if (x.z() < lowest.z()) lowest = x;
+  }
+  EXPECT_GT(g.mechanical.reference.z(), 0.2);
+  EXPECT_LT(g.mechanical.reference.z(), 0.5);
+  EXPECT_LT((g.mechanical.reference - lowest).head<2>().norm(), 10.0);
+  // SPEC 8 literally (contact.point: closest_points): midway between the vertex and the face.
+  InteractionParams literal = params;
+  literal.contactPoint = ContactPoint::ClosestPoints;
+  const PairForces h = evaluate(s, tilted, pose2, medium, literal);
+  EXPECT_NEAR(h.mechanical.reference.z(), 0.35, 1e-6);
+  EXPECT_NEAR((h.mechanical.reference - lowest).head<2>().norm(), 0, 1e-6);
+  EXPECT_LT((h.mechanical.force - g.mechanical.force).norm(), 1e-12 * g.mechanical.force.norm());
   // K_n = 2 E R from the modulus with the equal-volume radii (Eq. 16).
   InteractionParams byModulus;
   const ContactParams cp = pairContactParams(byModulus, s.p1, s.p2);
