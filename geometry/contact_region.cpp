@@ -15,7 +15,7 @@ struct Polyhedron {
   std::vector<int> start;    // face f is points[start[f] .. start[f + 1])
   int pointCount = 0, faceCount = 0;
 
-  // Room for `points` more points and `faces` more faces.
+  // Room for `morePoints` more points and `moreFaces` more faces.
   void reserve(int morePoints, int moreFaces) {
     const std::size_t p = static_cast<std::size_t>(pointCount + morePoints);
     const std::size_t f = static_cast<std::size_t>(faceCount + moreFaces + 1);
@@ -154,8 +154,8 @@ Clip clipByHalfSpace(const HalfSpace& hs, Scratch& s) {
   if (highest <= 0) return Clip::Unchanged;
   if (lowest > 0) return Clip::Empty;
 
-  // A convex face clipped by a plane gains at most one point; the cap has at most one
-  // crossing per face, twice.
+  // A convex face clipped by a plane gains at most one point and gives at most two
+  // crossings, each pushed to the cap (every crossing is shared by two faces).
   Polyhedron& out = s.next;
   out.clear();
   out.reserve(in.pointCount + 3 * in.faceCount, in.faceCount + 1);

@@ -934,9 +934,9 @@ class Snapshot:
         # (docs/physics.md, "Contact point"); the centroid of I for parallel facets.
         near_parallel = self.theta < cfg.parallel_tol and len(self.I) >= 3
         if cfg.contact_point == "region":
-            region = contact_region_centroid(self.P1, self.P2, 0.5 * cfg.dm)
+            point = contact_region_centroid(self.P1, self.P2, 0.5 * cfg.dm)
         elif cfg.contact_point == "closest_points":
-            region = self.point(self.Icx, self.Icy) if near_parallel else None
+            point = self.point(self.Icx, self.Icy) if near_parallel else None
         else:
             raise ValueError(cfg.contact_point)
         if near_parallel:
@@ -948,7 +948,7 @@ class Snapshot:
                 raise ValueError("overlapping solids at theta >= parallel_tolerance: the EPA "
                                  "normal is not computed here; not supported")
             nc = (pa - pb) / np.linalg.norm(pa - pb)
-        p = region if region is not None else 0.5 * (pa + pb)
+        p = point if point is not None else 0.5 * (pa + pb)
         F = Kn * un * 1e-9 * nc
         M1 = np.cross(p - self.P1.c, F) * 1e-9
         M2 = np.cross(p - self.P2.c, -F) * 1e-9
