@@ -10,7 +10,17 @@ add_library(claydem_engine
   output/state_files.cpp
   protocol/generation.cpp
   core/platelet_library.cpp
+  core/body_state.cpp
+  core/walls.cpp
+  core/rest_criteria.cpp
   core/simulation.cpp
+  core/simulation_checkpoint.cpp
+  core/relaxation/dynamic.cpp
+  core/relaxation/capped.cpp
+  core/relaxation/density_scaling.cpp
+  core/relaxation/block.cpp
+  core/relaxation/block_mass.cpp
+  core/relaxation/approach_limiter.cpp
   core/guards.cpp
   protocol/run_protocol.cpp
   protocol/run_recorder.cpp

@@ -221,7 +221,9 @@ Clip clipByHalfSpace(const HalfSpace& hs, Scratch& s) {
   return Clip::Cut;
 }
 
-// Volume and centroid from tetrahedra between a reference point and a fan of every face.
+// Volume, centroid and covariance from tetrahedra between a reference point and a fan of
+// every face. A tetrahedron (0, a, b, c) of volume V has int x dV = V (a + b + c) / 4 and
+// int x x^T dV = V / 20 [a a^T + b b^T + c c^T + (a + b + c)(a + b + c)^T].
 ContactRegion volumeAndCentroid(const Polyhedron& p) {
   ContactRegion out;
   if (p.pointCount == 0) return out;
@@ -230,6 +232,7 @@ ContactRegion volumeAndCentroid(const Polyhedron& p) {
   reference /= static_cast<double>(p.pointCount);
   double sixfold = 0;
   Vec3 moment = Vec3::Zero();
+  Mat3 second = Mat3::Zero();  // 120 int x x^T dV relative to the reference
   for (int f = 0; f < p.faceCount; ++f) {
     const int first = p.first(f), last = p.last(f);
     const Vec3 a = p[first] - reference;
@@ -239,12 +242,17 @@ ContactRegion volumeAndCentroid(const Polyhedron& p) {
       const double v6 = a.dot(b.cross(c));
       sixfold += v6;
       moment += v6 * (a + b + c);  // tetrahedron centroid (r + a + b + c) / 4, relative to r
+      const Vec3 s = a + b + c;
+      second +=
+          v6 * (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
     }
   }
   if (!(sixfold > 0) || !std::isfinite(sixfold)) return out;
   out.valid = true;
   out.volume = sixfold / 6.0;
-  out.centroid = reference + moment / (4.0 * sixfold);
+  const Vec3 mean = moment / (4.0 * sixfold);
+  out.centroid = reference + mean;
+  out.spread = second / (20.0 * sixfold) - mean * mean.transpose();
   return out;
 }
 
@@ -264,7 +272,10 @@ ContactRegion contactRegion(const Prism& a, const Pose& poseA, const Prism& b, c
     if (clipByHalfSpace(hs, s) == Clip::Empty) return ContactRegion{};
   }
   ContactRegion region = volumeAndCentroid(s.current);
-  if (region.valid) region.centroid = poseA.toWorld(region.centroid);
+  if (region.valid) {
+    region.centroid = poseA.toWorld(region.centroid);
+    region.spread = ra * region.spread * ra.transpose();
+  }
   return region;
 }
 

@@ -22,6 +22,10 @@ struct ContactRegion {
   bool valid = false;            // false: the inflated prisms do not overlap with volume > 0
   double volume = 0;             // of the overlap of the inflated prisms [nm^3]
   Vec3 centroid = Vec3::Zero();  // its centroid, world frame [nm]
+  // Its covariance about the centroid, (1/V) int (x - c)(x - c)^T dV, world frame [nm^2]:
+  // how far the contact extends in each direction (a sliver along an edge lying on a face
+  // is long along the edge and thin across it).
+  Mat3 spread = Mat3::Zero();
 };
 
 // Each prism is inflated by `inflation` [nm] (>= 0): its facets move out by it and its

@@ -82,6 +82,28 @@ Vec2 centroid(const SmallPolygon& polygon) {
   return base + moment / (3.0 * twiceArea);
 }
 
+PolygonSpread polygonSpread(const SmallPolygon& polygon) {
+  PolygonSpread out;
+  out.centroid = centroid(polygon);
+  if (polygon.size < 3) return out;
+  // A triangle (0, a, b) of area A has int x x^T dA = A / 12 [a a^T + b b^T + (a+b)(a+b)^T];
+  // fan from the centroid, so the sum is already central.
+  double twiceArea = 0;
+  Eigen::Matrix2d second = Eigen::Matrix2d::Zero();
+  for (int i = 0; i < polygon.size; ++i) {
+    const Vec2 a = polygon[i] - out.centroid;
+    const Vec2 b = polygon[(i + 1) % polygon.size] - out.centroid;
+    const double w = cross(a, b);
+    twiceArea += w;
+    const Vec2 s = a + b;
+    second += w * (a * a.transpose() + b * b.transpose() + s * s.transpose());
+  }
+  if (!(std::abs(twiceArea) > 0)) return out;
+  out.area = 0.5 * std::abs(twiceArea);
+  out.covariance = second / (12.0 * twiceArea);  // (w / 2) / 12 per triangle, over A = w / 2
+  return out;
+}
+
 void makeCounterClockwise(SmallPolygon& polygon) {
   if (signedDoubleArea(polygon) < 0) {
     for (int i = 0, j = polygon.size - 1; i < j; ++i, --j) std::swap(polygon[i], polygon[j]);

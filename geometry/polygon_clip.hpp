@@ -30,6 +30,15 @@ double area(const SmallPolygon& polygon);
 // Area centroid; the vertex mean for a degenerate polygon.
 Vec2 centroid(const SmallPolygon& polygon);
 
+// The spread of a polygon: its area, area centroid and covariance about the centroid,
+// (1/A) int (x - c)(x - c)^T dA [length^2]. Zero covariance for a degenerate polygon.
+struct PolygonSpread {
+  double area = 0;
+  Vec2 centroid = Vec2::Zero();
+  Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();
+};
+PolygonSpread polygonSpread(const SmallPolygon& polygon);
+
 // Reverses a clockwise polygon so that it is counter-clockwise.
 void makeCounterClockwise(SmallPolygon& polygon);
 

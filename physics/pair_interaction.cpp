@@ -11,6 +11,7 @@
 #include "physics/laws/separation_floor.hpp"
 #include "physics/laws/van_der_waals_cuboid.hpp"
 #include "physics/laws/van_der_waals_midplane.hpp"
+#include "physics/rigid_increment.hpp"
 
 namespace claydem::physics {
 
@@ -93,6 +94,12 @@ struct PairCore {
   double overlap = 0;  // u_n = d_m - d_n [nm]
   Vec3 contactNormal = Vec3::UnitZ();
   Vec3 contactPoint = Vec3::Zero();
+  Mat3 contactSpread = Mat3::Zero();  // covariance of the contact region [nm^2]
+  // Where the colloidal forces act: the centroid of I on the mid-plane and I's covariance
+  // (world), or the closest points' midpoint when I is empty.
+  Vec3 colloidPoint = Vec3::Zero();
+  Vec3 colloidNormal = Vec3::UnitZ();
+  Mat3 colloidSpread = Mat3::Zero();
 };
 
 PairCore evaluateCore(const PlacedPrism& platelet1, const PlacedPrism& platelet2,
@@ -112,6 +119,17 @@ PairCore evaluateCore(const PlacedPrism& platelet1, const PlacedPrism& platelet2
   out.doubleLayer = zeroWrench(frame.origin);
   out.vanDerWaals = zeroWrench(frame.origin);
   out.mechanical = zeroWrench(frame.origin);
+  core.colloidNormal = closest.normal;
+  core.colloidPoint = 0.5 * (closest.pointOn1 + closest.pointOn2);
+  if (!frame.overlap.empty()) {
+    const geometry::PolygonSpread m = geometry::polygonSpread(frame.overlap);
+    core.colloidPoint = frame.toWorld(m.centroid.x(), m.centroid.y());
+    core.colloidNormal = frame.z;
+    Eigen::Matrix<double, 3, 2> axes;
+    axes.col(0) = frame.x;
+    axes.col(1) = frame.y;
+    core.colloidSpread = axes * m.covariance * axes.transpose();
+  }
 
   // SPEC 7: below d_m the colloidal forces keep their values at d_n = d_m.
   double shift = std::max(0.0, params.mechanicalGap - closest.distance);
@@ -188,7 +206,10 @@ PairCore evaluateCore(const PlacedPrism& platelet1, const PlacedPrism& platelet2
       // centroid of I on the mid-plane (SPEC 8).
       const geometry::ContactRegion region = geometry::contactRegion(
           prism1, platelet1.pose, prism2, platelet2.pose, 0.5 * params.mechanicalGap);
-      if (region.valid) core.contactPoint = region.centroid;
+      if (region.valid) {
+        core.contactPoint = region.centroid;
+        core.contactSpread = region.spread;
+      }
     } else if (nearParallel) {
       const Vec2 centre = geometry::centroid(frame.overlap);
       core.contactPoint = frame.toWorld(centre.x(), centre.y());
@@ -242,9 +263,9 @@ PairStepForces evaluatePairStep(const PlacedPrism& platelet1, const PlacedPrism&
   if (core.overlap > 0) {
     // Relative displacement of the contact point this step (body 1 relative to body 2).
     const Vec3& p = core.contactPoint;
-    kinematics.shearIncrement = (motion.displacement1 + motion.rotation1.cross(p - c1)) -
-                                (motion.displacement2 + motion.rotation2.cross(p - c2));
-    kinematics.rotationIncrement = motion.rotation1 - motion.rotation2;
+    kinematics.shearIncrement = pointIncrement(motion.displacement1, motion.rotation1, c1, p) -
+                                pointIncrement(motion.displacement2, motion.rotation2, c2, p);
+    kinematics.rotationIncrement = relativeRotation(motion.rotation1, motion.rotation2);
   }
   const ContactForce mechanical = evaluateContact(contact, kinematics, history);
   if (core.overlap > 0) {
@@ -262,6 +283,30 @@ PairStepForces evaluatePairStep(const PlacedPrism& platelet1, const PlacedPrism&
   out.stiffness = fDl * std::max(medium.debyeKappa(), 2.0 / h) + 3.0 * fVdw / h +
                   (out.contact ? contact.normalStiffness : 0.0);
   out.interacting = out.contact || fDl > 0 || fVdw > 0;
+
+  StiffnessPatch& patch = out.patch;
+  patch.normal = out.stiffness;
+  if (out.contact) {
+    // The stiffness acts where d_n is measured, the closest points, not where the force is
+    // applied (the region's centroid, up to ~25 nm away along an edge nearly parallel to the
+    // face): turning about the centroid moves the touching corner and changes u_n, turning
+    // about the corner does not. The region's spread covers the rest of the contact.
+    patch.point = 0.5 * (closest.pointOn1 + closest.pointOn2);
+    patch.direction = core.contactNormal;
+    patch.spread = core.contactSpread;
+    patch.shear = mechanical.sliding ? 0.0 : contact.shearStiffness;
+    patch.rolling = mechanical.rolling ? 0.0 : contact.rollingStiffness;
+  } else {
+    patch.point = core.colloidPoint;
+    patch.direction = core.colloidNormal;
+    patch.spread = core.colloidSpread;
+  }
+  // Geometric stiffness: a force F pulled round a corner or an edge turns as the bodies
+  // slide past each other, by about the slide over the separation, so the tangential
+  // stiffness is at least F / d (measured: a platelet sliding across the edge of a 0.16 nm
+  // contact carrying 1e5 pN flipped its normal by 40 deg per step, an instability the
+  // shear spring alone, absent once friction slips, did not cover).
+  patch.shear += out.force1.norm() / std::max(closest.distance, 0.5 * params.mechanicalGap);
   return out;
 }
 

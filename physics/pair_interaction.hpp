@@ -13,6 +13,7 @@
 #include "geometry/types.hpp"
 #include "physics/laws/rolling_contact.hpp"
 #include "physics/medium.hpp"
+#include "physics/stiffness_patch.hpp"
 #include "physics/wrench.hpp"
 
 namespace claydem::physics {
@@ -91,6 +92,10 @@ struct PairStepForces : PairForces {
   double stiffness = 0;
   bool contact = false;      // u_n > 0
   bool interacting = false;  // a non-zero DL, vdW or contact force (SPEC 11)
+  // The same stiffness with where and how it acts (physics/stiffness_patch.hpp): in contact
+  // the contact region with its shear and rolling springs while they stick; otherwise the
+  // facets' overlap I on the mid-plane (or the closest points when I is empty).
+  StiffnessPatch patch;
 };
 
 // A static snapshot (SPEC 12): DLVO parts plus the normal contact force K_n (d_m - d_n) n_c.

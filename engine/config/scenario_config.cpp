@@ -36,6 +36,8 @@ constexpr long long kMaxPerDecade = 1000;
 constexpr double kSquareMicrometre = units::kMicrometre * units::kMicrometre;  // [nm^2]
 
 constexpr IntegratorMode kModes[] = {IntegratorMode::QuasiStatic, IntegratorMode::Dynamic};
+constexpr Relaxation kRelaxations[] = {Relaxation::Capped, Relaxation::Block, Relaxation::Fire,
+                                       Relaxation::DensityScaling};
 constexpr CompressionControl kControls[] = {CompressionControl::Stress, CompressionControl::Strain};
 
 template <class Enum, size_t N>
@@ -369,11 +371,13 @@ void readBox(const YAML::Node& node, BoxConfig& box, Diagnostics& diagnostics) {
 void readIntegrator(const YAML::Node& node, IntegratorConfig& integrator,
                     Diagnostics& diagnostics) {
   diagnostics.checkKeys(node, "integrator",
-                        {"mode", "local_damping", "time_step", "skin", "free_step",
-                         "near_step_fraction", "gravity", "stiffness_safety"});
+                        {"mode", "relaxation", "local_damping", "time_step", "skin", "free_step",
+                         "near_step_fraction", "gravity", "stiffness_safety", "soft_mode_floor"});
   if (!isMapOrAbsent(node)) return;
   SectionReader reader(node, "integrator", diagnostics);
   reader.choice("mode", integrator.mode, kModes, {"quasi_static", "dynamic"});
+  reader.choice("relaxation", integrator.relaxation, kRelaxations,
+                {"capped", "block", "fire", "density_scaling"});
   reader.quantity("local_damping", Dimension::Dimensionless, integrator.localDamping, belowOne,
                   "must be in [0, 1)");
   reader.autoOrPositive("time_step", Dimension::Time, integrator.timeStep);
@@ -385,24 +389,31 @@ void readIntegrator(const YAML::Node& node, IntegratorConfig& integrator,
                   "must be >= 0");
   reader.quantity("stiffness_safety", Dimension::Dimensionless, integrator.stiffnessSafety,
                   positive, "must be > 0");
+  reader.quantity("soft_mode_floor", Dimension::Dimensionless, integrator.softModeFloor,
+                  nonNegative, "must be >= 0");
+}
+
+void readRest(const YAML::Node& node, RestConfig& rest, Diagnostics& diagnostics) {
+  diagnostics.checkKeys(node, "rest",
+                        {"mean_force_ratio", "max_force_ratio", "max_step", "check_every"});
+  if (!isMapOrAbsent(node)) return;
+  SectionReader reader(node, "rest", diagnostics);
+  reader.quantity("mean_force_ratio", Dimension::Dimensionless, rest.meanForceRatio, positive,
+                  "must be > 0");
+  reader.quantity("max_force_ratio", Dimension::Dimensionless, rest.maxForceRatio, positive,
+                  "must be > 0");
+  reader.quantity("max_step", Dimension::Length, rest.maxStep, positive, "must be > 0");
+  reader.integer("check_every", rest.checkEvery, 1, std::numeric_limits<int>::max(), "50");
 }
 
 void readSedimentation(const YAML::Node& node, SedimentationConfig& sedimentation,
                        Diagnostics& diagnostics) {
-  diagnostics.checkKeys(node, "sedimentation",
-                        {"mean_force_ratio", "max_force_ratio", "rest_step", "max_steps",
-                         "check_every", "record_every"});
+  diagnostics.checkKeys(node, "sedimentation", {"max_steps", "record_every"});
   if (!isMapOrAbsent(node)) return;
   SectionReader reader(node, "sedimentation", diagnostics);
-  reader.quantity("mean_force_ratio", Dimension::Dimensionless, sedimentation.meanForceRatio,
-                  positive, "must be > 0");
-  reader.quantity("max_force_ratio", Dimension::Dimensionless, sedimentation.maxForceRatio,
-                  positive, "must be > 0");
-  reader.quantity("rest_step", Dimension::Length, sedimentation.restStep, positive, "must be > 0");
   const long long kMaxLong = std::numeric_limits<long long>::max();
   const long long kMaxInt = std::numeric_limits<int>::max();
   reader.integer("max_steps", sedimentation.maxSteps, 1, kMaxLong, "400000");
-  reader.integer("check_every", sedimentation.checkEvery, 1, kMaxInt, "50");
   reader.integer("record_every", sedimentation.recordEvery, 1, kMaxInt, "2000");
 }
 
@@ -597,6 +608,20 @@ const char* toString(IntegratorMode mode) {
   return "unknown";
 }
 
+const char* toString(Relaxation relaxation) {
+  switch (relaxation) {
+    case Relaxation::Block:
+      return "block";
+    case Relaxation::Fire:
+      return "fire";
+    case Relaxation::DensityScaling:
+      return "density_scaling";
+    case Relaxation::Capped:
+      return "capped";
+  }
+  return "unknown";
+}
+
 const char* toString(CompressionControl control) {
   switch (control) {
     case CompressionControl::Stress:
@@ -635,15 +660,17 @@ std::optional<ScenarioConfig> loadScenarioConfig(const std::string& path,
   if (!loaded) return std::nullopt;
   const YAML::Node& root = *loaded;
   if (root.IsDefined() && !root.IsNull() && !root.IsMap()) {
-    diagnostics.rejectNode(root, "",
-                           "the file must be a map with keys scenario, platelets, box, medium, "
-                           "interaction, integrator, sedimentation, compression, output",
-                           "a scenario file (docs/input-reference.md)");
+    diagnostics.rejectNode(
+        root, "",
+        "the file must be a map with keys scenario, platelets, box, medium, "
+        "interaction, integrator, rest, sedimentation, compression, output, checkpoint, "
+        "guards",
+        "a scenario file (docs/input-reference.md)");
     return std::nullopt;
   }
   diagnostics.checkKeys(root, "",
                         {"scenario", "platelets", "box", "medium", "interaction", "integrator",
-                         "sedimentation", "compression", "output", "checkpoint", "guards"});
+                         "rest", "sedimentation", "compression", "output", "checkpoint", "guards"});
 
   ScenarioConfig config;
   config.sourceFile = path;
@@ -654,6 +681,7 @@ std::optional<ScenarioConfig> loadScenarioConfig(const std::string& path,
   config.medium = readMedium(findKey(root, "medium"), "medium", diagnostics);
   config.interaction = readInteraction(findKey(root, "interaction"), "interaction", diagnostics);
   readIntegrator(findKey(root, "integrator"), config.integrator, diagnostics);
+  readRest(findKey(root, "rest"), config.rest, diagnostics);
   readSedimentation(findKey(root, "sedimentation"), config.sedimentation, diagnostics);
   readCompression(findKey(root, "compression"), config.compression, diagnostics);
   readOutput(findKey(root, "output"), config.output, diagnostics);
@@ -703,6 +731,7 @@ YAML::Node describeScenario(const ScenarioConfig& config) {
   const IntegratorConfig& i = config.integrator;
   YAML::Node integrator(YAML::NodeType::Map);
   integrator["mode"] = std::string(toString(i.mode));
+  integrator["relaxation"] = std::string(toString(i.relaxation));
   integrator["local_damping"] = shortest(i.localDamping);
   integrator["time_step"] =
       i.timeStep > 0 ? quantityText(i.timeStep, Dimension::Time,
@@ -715,15 +744,20 @@ YAML::Node describeScenario(const ScenarioConfig& config) {
       quantityText(i.gravity, Dimension::Acceleration,
                    {{units::kMetre / (units::kSecond * units::kSecond), "m/s^2"}});
   integrator["stiffness_safety"] = shortest(i.stiffnessSafety);
+  integrator["soft_mode_floor"] = shortest(i.softModeFloor);
   root["integrator"] = integrator;
+
+  const RestConfig& rc = config.rest;
+  YAML::Node rest(YAML::NodeType::Map);
+  rest["mean_force_ratio"] = shortest(rc.meanForceRatio);
+  rest["max_force_ratio"] = shortest(rc.maxForceRatio);
+  rest["max_step"] = lengthText(rc.maxStep);
+  rest["check_every"] = std::to_string(rc.checkEvery);
+  root["rest"] = rest;
 
   const SedimentationConfig& s = config.sedimentation;
   YAML::Node sedimentation(YAML::NodeType::Map);
-  sedimentation["mean_force_ratio"] = shortest(s.meanForceRatio);
-  sedimentation["max_force_ratio"] = shortest(s.maxForceRatio);
-  sedimentation["rest_step"] = lengthText(s.restStep);
   sedimentation["max_steps"] = std::to_string(s.maxSteps);
-  sedimentation["check_every"] = std::to_string(s.checkEvery);
   sedimentation["record_every"] = std::to_string(s.recordEvery);
   root["sedimentation"] = sedimentation;
 

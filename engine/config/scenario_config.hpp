@@ -12,11 +12,13 @@
 // box:           {initial_void_ratio: 21.0, lateral_size: auto | "2.4 um", seed: 1,
 //                 min_initial_gap: 20 nm, wall_friction: 0}
 // medium, interaction: as for `claydem pair` (engine/config/config_sections.hpp)
-// integrator:    {mode: quasi_static | dynamic, local_damping: 0.7, time_step: auto | "5 us",
-//                 skin: 20 nm, free_step: 5 nm, near_step_fraction: 0.1,
-//                 gravity: 9.81 m/s^2, stiffness_safety: 2.0}
-// sedimentation: {mean_force_ratio: 1e-4, max_force_ratio: 1e-2, rest_step: 1e-4 nm,
-//                 max_steps: 400000, check_every: 50, record_every: 2000}
+// integrator:    {mode: quasi_static | dynamic, relaxation: capped | block | fire |
+//                 density_scaling, local_damping: 0.7, time_step: auto | "5 us", skin: 20 nm,
+//                 free_step: 5 nm, near_step_fraction: 0.1, gravity: 9.81 m/s^2,
+//                 stiffness_safety: 2.0, soft_mode_floor: 1e-6}
+// rest:          {mean_force_ratio: 1e-5, max_force_ratio: 1e-3, max_step: 1e-3 nm,
+//                 check_every: 50}                      (SPEC 10, revised 2026-12-18)
+// sedimentation: {max_steps: 400000, record_every: 2000}
 // compression:   none, or {enabled: true, control: stress | strain,
 //                 levels: {from: 1 kPa, to: 10 MPa, per_decade: 4} or a list of pressures,
 //                 stress_tolerance: 0.02, servo_gain: 0.5, max_steps_per_level: 100000,
@@ -65,27 +67,51 @@ struct BoxConfig {
 enum class IntegratorMode { QuasiStatic, Dynamic };
 const char* toString(IntegratorMode mode);
 
+// How the quasi-static mode relaxes the bed to rest (docs/engine.md, "Relaxation", with the
+// measured comparison of the four).
+enum class Relaxation {
+  Capped,          // per-axis scalar masses from the summed stiffness, contacts about to
+                   // form, clearance caps and the wall-approach cap (default)
+  Block,           // a 6x6 mass per body from its interactions' stiffness mode by mode (soft
+                   // modes keep their true inertia), QuickMin, screw steps, approach limiter
+  Fire,            // FIRE 2.0 (Guenole et al. 2020) with the same 6x6 masses and limiter
+  DensityScaling,  // PFC: a scalar mass per body from its summed stiffness, local damping,
+                   // one global step, a safety cap only
+};
+const char* toString(Relaxation relaxation);
+
 struct IntegratorConfig {
   IntegratorMode mode = IntegratorMode::QuasiStatic;
+  Relaxation relaxation = Relaxation::Capped;
   double localDamping = 0.7;      // alpha of PFC's local non-viscous damping (SPEC 10)
   double timeStep = 0;            // [ns]; 0: automatic rule (docs/engine.md)
   double skin = 20.0;             // broad-phase skin beyond the cut-off [nm]
   double freeStep = 5.0;          // largest displacement per step of a body with no
                                   // neighbour within cut-off + skin [nm]
-  double nearStepFraction = 0.1;  // largest displacement per step of an interacting body,
-                                  // as a fraction of the mechanical gap d_m
+  double nearStepFraction = 0.1;  // largest displacement per step of an interacting body
+                                  // (block, fire: of a body in contact), as a fraction of
+                                  // the mechanical gap d_m
   // [nm/ns^2] (9.81 m/s^2), along -z; >= 0.
   double gravity = 9.81 * (units::kMetre / (units::kSecond * units::kSecond));
   double stiffnessSafety = 2.0;  // scaled mass = safety * (sum of stiffnesses) * dt^2
+  // Block relaxations: no mode of a body's mass is lighter than this fraction of its mean
+  // stiffness (times s dt^2), so that round-off in forces 1e8 times a platelet's weight
+  // cannot drive a mode that nothing resists (docs/engine.md, "Relaxation").
+  double softModeFloor = 1e-6;
+};
+
+// SPEC 10's rest criteria (revised 2026-12-18), shared by sedimentation and every load
+// level (engine/core/rest_criteria.hpp).
+struct RestConfig {
+  double meanForceRatio = 1e-5;  // sum_i |F_i| / sum_i S_i below this (PFC's ratio-average)
+  double maxForceRatio = 1e-3;   // max_i max(|F_i|, |M_i|/R_b) / mean_i S_i below this
+  double maxStep = 1e-3;         // largest point displacement per step at rest [nm]
+  int checkEvery = 50;           // steps between checks; p_top is averaged over them
 };
 
 struct SedimentationConfig {
-  double meanForceRatio = 1e-4;  // mean unbalanced-force ratio at rest (SPEC 10)
-  double maxForceRatio = 1e-2;   // largest per-body ratio at rest
-  double restStep = 1e-4;        // largest displacement per step at rest [nm]
-  long long maxSteps = 400000;   // the stage stops (and says so) after this many steps
-  int checkEvery = 50;           // steps between rest checks
-  int recordEvery = 2000;        // steps between rows of sedimentation.csv
+  long long maxSteps = 400000;  // the stage stops (and says so) after this many steps
+  int recordEvery = 2000;       // steps between rows of sedimentation.csv
 };
 
 enum class CompressionControl { Stress, Strain };
@@ -104,7 +130,8 @@ struct CompressionConfig {
   // Stress control: the target vertical stresses [MPa], strictly increasing, > 0; default
   // 1 kPa .. 10 MPa, 4 per decade.
   std::vector<double> levels = defaultCompressionLevels();
-  double stressTolerance = 0.02;        // |p_top - target| / target at equilibrium
+  double stressTolerance = 0.02;        // |<p_top> - target| / target at equilibrium, <p_top> the
+                                        // mean over the last rest.check_every steps
   double servoGain = 0.5;               // fraction of the stress error corrected per step (docs)
   long long maxStepsPerLevel = 100000;  // a level stops (and says so) after this many steps
   double strainPerStep = 2e-6;          // strain control: top-wall strain increment per step
@@ -139,6 +166,7 @@ struct ScenarioConfig {
   physics::MediumParams medium;
   physics::InteractionParams interaction;
   IntegratorConfig integrator;
+  RestConfig rest;
   SedimentationConfig sedimentation;
   CompressionConfig compression;
   OutputConfig output;

@@ -8,23 +8,10 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "engine/checkpoint/byte_stream.hpp"
-
 namespace claydem::engine {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-
-double sign(double x) { return x > 0 ? 1.0 : (x < 0 ? -1.0 : 0.0); }
-
-// q <- exp(theta) q for a rotation vector theta [rad], renormalised.
-Quat rotated(const Quat& q, const Vec3& theta) {
-  const double angle = theta.norm();
-  if (!(angle > 0)) return q;
-  Quat out = Quat(Eigen::AngleAxisd(angle, theta / angle)) * q;
-  out.normalize();
-  return out;
-}
 
 physics::ContactParams wallContactOf(const physics::InteractionParams& p, double radius,
                                      double friction) {
@@ -55,20 +42,13 @@ Simulation::Simulation(std::vector<geometry::Prism> templates, Configuration ini
                                   std::to_string(library_.size()));
     }
   }
-  velocity_.assign(n, Vec3::Zero());
-  angularVelocity_.assign(n, Vec3::Zero());
-  angularMomentum_.assign(n, Vec3::Zero());
-  lastDisplacement_.assign(n, Vec3::Zero());
-  lastRotation_.assign(n, Vec3::Zero());
-  travel_.assign(n, 0.0);
-  travelAtRebuild_.assign(n, 0.0);
-  scaledMass_.resize(n);
-  scaledInertia_.resize(n);
+  motion_.resize(n);
+  loads_.resize(n);
+  report_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    scaledMass_[i] = Vec3::Constant(library_[config_.templateIds[i]].mass);
-    scaledInertia_[i] = library_[config_.templateIds[i]].maxInertia;
+    motion_.scaledMass[i] = Vec3::Constant(library_[config_.templateIds[i]].mass);
+    motion_.scaledInertia[i] = library_[config_.templateIds[i]].maxInertia;
   }
-  wallHistory_.assign(n, {});
   wallOut_.assign(n, {});
 
   for (int t = 0; t < library_.size(); ++t) {
@@ -104,20 +84,10 @@ Simulation::Simulation(std::vector<geometry::Prism> templates, Configuration ini
 }
 
 void Simulation::setAngularVelocity(std::size_t body, const Vec3& omega) {
-  angularVelocity_[body] = omega;
+  motion_.angularVelocity[body] = omega;
   const Mat3 r = config_.orientations[body].toRotationMatrix();
-  angularMomentum_[body] = r * library_[config_.templateIds[body]].inertia * r.transpose() * omega;
-}
-
-physics::WallPlane Simulation::wallPlane(int wall) const {
-  const Box& b = config_.box;
-  physics::WallPlane p;
-  const int axis = wall / 2;
-  const bool upper = wall % 2 == 1;
-  p.normal = Vec3::Zero();
-  p.normal[axis] = upper ? -1.0 : 1.0;
-  p.offset = upper ? -b.upper[axis] : b.lower[axis];
-  return p;
+  motion_.angularMomentum[body] =
+      r * library_[config_.templateIds[body]].inertia * r.transpose() * omega;
 }
 
 void Simulation::rebuildPairs() {
@@ -167,12 +137,13 @@ void Simulation::rebuildPairs() {
     bodyPairs_[static_cast<std::size_t>(fill[static_cast<std::size_t>(r.body2)]++)] =
         static_cast<int>(2 * k + 1);
   }
-  travelAtRebuild_ = travel_;
+  motion_.travelAtRebuild = motion_.travel;
   needRebuild_ = false;
 }
 
 void Simulation::computePairs() {
   const physics::InteractionParams& ip = params_.interaction;
+  const std::vector<double>& travel = motion_.travel;
   const long long count = static_cast<long long>(pairs_.size());
   std::vector<unsigned char> failed(pairs_.size(), 0);
 #pragma omp parallel for schedule(dynamic, 32)
@@ -184,7 +155,7 @@ void Simulation::computePairs() {
     const std::size_t i = static_cast<std::size_t>(rec.body1);
     const std::size_t j = static_cast<std::size_t>(rec.body2);
     if (rec.known) {
-      const double moved = (travel_[i] - rec.travel1) + (travel_[j] - rec.travel2);
+      const double moved = (travel[i] - rec.travel1) + (travel[j] - rec.travel2);
       const double bound = rec.distance - moved;
       if (bound > ip.cutoff && bound > ip.mechanicalGap) {
         out.distanceBound = bound;  // certainly beyond the cut-off: no narrow phase
@@ -202,8 +173,8 @@ void Simulation::computePairs() {
       continue;
     }
     rec.distance = closest.distance;
-    rec.travel1 = travel_[i];
-    rec.travel2 = travel_[j];
+    rec.travel1 = travel[i];
+    rec.travel2 = travel[j];
     rec.known = true;
     out.distanceBound = closest.distance;
     if (closest.distance > ip.cutoff && closest.distance > ip.mechanicalGap) {
@@ -211,10 +182,10 @@ void Simulation::computePairs() {
       continue;
     }
     physics::PairMotion motion;
-    motion.displacement1 = lastDisplacement_[i];
-    motion.rotation1 = lastRotation_[i];
-    motion.displacement2 = lastDisplacement_[j];
-    motion.rotation2 = lastRotation_[j];
+    motion.displacement1 = motion_.lastDisplacement[i];
+    motion.rotation1 = motion_.lastRotation[i];
+    motion.displacement2 = motion_.lastDisplacement[j];
+    motion.rotation2 = motion_.lastRotation[j];
     const physics::ContactParams& contact =
         library_.pairContact(config_.templateIds[i], config_.templateIds[j]);
     const physics::PairStepForces f = physics::evaluatePairStep(
@@ -224,15 +195,6 @@ void Simulation::computePairs() {
     out.contact = f.contact;
     out.theta = f.theta;
     out.stiffness = f.stiffness;
-    // A pair that can close the gap to contact within one step (both bodies moving at the
-    // in-contact cap) counts its contact spring in the inertia scaling already, so the step
-    // that makes the contact is as stable as the ones after it; otherwise a stiff contact
-    // (K_n above the DLVO stiffness) makes bodies chatter in and out of contact
-    // (docs/engine.md, "Inertia scaling").
-    const double reachStep = params_.integrator.nearStepFraction * ip.mechanicalGap;
-    if (!f.contact && closest.distance < ip.mechanicalGap + 2.0 * reachStep) {
-      out.stiffness += contact.normalStiffness;
-    }
     out.overlap = f.contact ? ip.mechanicalGap - closest.distance : 0.0;
     out.force1 = f.force1;
     out.torque1 = f.torque1;
@@ -241,6 +203,10 @@ void Simulation::computePairs() {
     // between repulsion and attraction is not mistaken for an unloaded one.
     out.forceMagnitude =
         f.doubleLayer.force.norm() + f.vanDerWaals.force.norm() + f.mechanical.force.norm();
+    out.pointOn1 = closest.pointOn1;
+    out.pointOn2 = closest.pointOn2;
+    out.normal = closest.normal;
+    out.patch = f.patch;
   }
   for (std::size_t k = 0; k < pairs_.size(); ++k) {
     if (failed[k]) {
@@ -252,39 +218,36 @@ void Simulation::computePairs() {
   }
 }
 
-void Simulation::integrateBodies(double topWallStep) {
+void Simulation::gatherLoads() {
   const std::size_t n = config_.size();
-  const IntegratorConfig& ic = params_.integrator;
-  const bool dynamic = ic.mode == IntegratorMode::Dynamic;
-  const double dt = dt_;
-  const double dm = params_.interaction.mechanicalGap;
-  // Walls are evaluated for a body within reach of touching in one step (docs/engine.md).
-  const double wallContactReach = params_.integrator.nearStepFraction * dm;
-  const double wallReach = std::max(dm, 2.0 * wallContactReach);
-
-  std::vector<double> ratio(n, 0.0), netForce(n, 0.0), scaleOf(n, 0.0), disp(n, 0.0),
-      massRatio(n, 1.0), kinetic(n, 0.0);
-  std::vector<unsigned char> interacts(n, 0);
+  const physics::InteractionParams& ip = params_.interaction;
+  const double dm = ip.mechanicalGap;
+  // The capped relaxation counts contacts about to form: a pair whose gap beyond d_m is below
+  // two in-contact steps, a wall closer than that (docs/engine.md).
+  const double reachStep = params_.integrator.nearStepFraction * dm;
+  // Walls are evaluated for a body within reach of touching in one step.
+  const double wallReach = std::max(dm, 2.0 * reachStep);
 
 #pragma omp parallel for schedule(static)
   for (long long ii = 0; ii < static_cast<long long>(n); ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
-    const PlateletTemplate& tmpl = library_[config_.templateIds[i]];
+    const int templateId = config_.templateIds[i];
+    const PlateletTemplate& tmpl = library_[templateId];
     const Vec3 c = config_.positions[i];
     Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
-    // Pair stiffness (any direction) and wall stiffness per axis (the walls' normals are the
-    // box axes): the inertia scaling of the translation is per axis, so a body beside a
-    // frictionless side wall still falls or slides along it at its own pace.
-    double stiffness = 0, scale = 0, clearance = kInfinity;
-    Vec3 wallStiffness = Vec3::Zero();
-    bool touching = false;
+    double scale = 0, stiffness = 0, clearance = kInfinity, far = kInfinity;
+    bool supported = false, inContact = false;
 
     // Pairs, in increasing pair index (a fixed order for any thread count).
     for (int e = bodyPairStart_[i]; e < bodyPairStart_[i + 1]; ++e) {
       const int entry = bodyPairs_[static_cast<std::size_t>(e)];
-      const PairResult& r = pairOut_[static_cast<std::size_t>(entry >> 1)];
+      const std::size_t k = static_cast<std::size_t>(entry >> 1);
+      const PairResult& r = pairOut_[k];
       clearance = std::min(clearance, r.distanceBound);
-      if (!r.evaluated) continue;
+      if (!r.evaluated) {
+        far = std::min(far, r.distanceBound);
+        continue;
+      }
       if (entry & 1) {
         force -= r.force1;
         torque += r.torque2;
@@ -293,42 +256,40 @@ void Simulation::integrateBodies(double topWallStep) {
         torque += r.torque1;
       }
       stiffness += r.stiffness;
+      if (!r.contact && r.distanceBound < dm + 2.0 * reachStep) {
+        const PairRecord& rec = pairs_[k];
+        stiffness += library_
+                         .pairContact(config_.templateIds[static_cast<std::size_t>(rec.body1)],
+                                      config_.templateIds[static_cast<std::size_t>(rec.body2)])
+                         .normalStiffness;
+      }
       scale += r.forceMagnitude;
-      touching = touching || r.interacting;
+      supported = supported || r.interacting;
+      inContact = inContact || r.contact;
     }
 
     // Walls: mechanical contact from the penetrating vertices (SPEC 9).
-    thread_local std::vector<Vec3> world;
+    Vec3 wallStiffness = Vec3::Zero();
     if (params_.walls) {
-      const physics::WallContactParams& wp =
-          wallContact_[static_cast<std::size_t>(config_.templateIds[i])];
+      thread_local std::vector<Vec3> world;
+      const physics::WallContactParams& wp = wallContact_[static_cast<std::size_t>(templateId)];
       const Mat3 rot = config_.orientations[i].toRotationMatrix();
       const std::vector<Vec3>& body = tmpl.prism->vertices();
       world.resize(body.size());
       for (std::size_t v = 0; v < body.size(); ++v) world[v] = c + rot * body[v];
-      for (int w = 0; w < 6; ++w) {
-        const physics::WallPlane plane = wallPlane(w);
-        physics::WallContactForce& out = wallOut_[i][static_cast<std::size_t>(w)];
-        if (plane.distance(c) - tmpl.boundingRadius > wallReach) {
-          out = physics::WallContactForce{};
-          out.gap = plane.distance(c) - tmpl.boundingRadius;  // a lower bound
-          wallHistory_[i][static_cast<std::size_t>(w)] = {};
-          continue;
-        }
-        const Vec3 slip = lastDisplacement_[i];
-        out = physics::evaluateWallContact(world, plane, wp, slip,
-                                           wallHistory_[i][static_cast<std::size_t>(w)]);
-        if (!out.contact) {
-          // Within one step of touching (the body at the in-contact cap, the top wall at
-          // its servo cap): count the spring already, as for pairs (docs/engine.md).
-          if (out.gap < 2.0 * wallContactReach) wallStiffness[w / 2] += wp.normalStiffness;
-          continue;
-        }
-        force += out.force;
-        torque += (out.point - c).cross(out.force);
-        wallStiffness[w / 2] += wp.normalStiffness;
-        scale += out.force.norm();
-        touching = true;
+      const physics::BodyStep lastStep{c, motion_.lastDisplacement[i], motion_.lastRotation[i]};
+      const BodyWallLoads walls =
+          evaluateBodyWalls(config_.box, world, c, tmpl.boundingRadius, wallReach, wp, lastStep,
+                            motion_.wallHistory[i], wallOut_[i]);
+      force += walls.force;
+      torque += walls.torque;
+      scale += walls.scale;
+      supported = supported || walls.touching;
+      inContact = inContact || walls.touching;
+      for (const Wall w : kWalls) {
+        const physics::WallContactForce& out = wallOut_[i][w];
+        if (out.contact || out.gap < 2.0 * reachStep)
+          wallStiffness[wallAxis(w)] += wp.normalStiffness;
       }
     }
 
@@ -336,148 +297,85 @@ void Simulation::integrateBodies(double topWallStep) {
     force.z() -= tmpl.weight;
     scale += tmpl.weight;
 
-    interacts[i] = touching ? 1 : 0;
-    netForce[i] = force.norm();
-    scaleOf[i] = scale;
-    ratio[i] = scale > 0
-                   ? std::max(force.norm() / scale, torque.norm() / (scale * tmpl.boundingRadius))
-                   : 0.0;
-
-    Vec3& v = velocity_[i];
-    Vec3& omega = angularVelocity_[i];
-    Quat& q = config_.orientations[i];
-    Vec3 step = Vec3::Zero(), turn = Vec3::Zero();
-    if (dynamic) {
-      const double vOld2 = tmpl.mass * v.squaredNorm() + omega.dot(angularMomentum_[i]);
-      v += force / tmpl.mass * dt;
-      angularMomentum_[i] += torque * dt;
-      // omega from L at the half-step orientation: second-order accurate for a tumbling
-      // body (the start-of-step orientation drifts the energy to first order).
-      const Mat3 rot = q.toRotationMatrix();
-      const Vec3 start = rot * tmpl.inverseInertia * rot.transpose() * angularMomentum_[i];
-      const Mat3 half = rotated(q, 0.5 * dt * start).toRotationMatrix();
-      omega = half * tmpl.inverseInertia * half.transpose() * angularMomentum_[i];
-      step = v * dt;
-      turn = omega * dt;
-      const double vNew2 = tmpl.mass * v.squaredNorm() + omega.dot(angularMomentum_[i]);
-      kinetic[i] = 0.25 * (vOld2 + vNew2);
-    } else {
-      const double s = ic.stiffnessSafety;
-      Vec3 mass;
-      for (int a = 0; a < 3; ++a)
-        mass[a] = std::max(tmpl.mass, s * (stiffness + wallStiffness[a]) * dt * dt);
-      // A wall contact also resists turning, whatever its normal.
-      const double turning = stiffness + wallStiffness.sum();
-      const double inertia = std::max(
-          tmpl.maxInertia, s * turning * tmpl.boundingRadius * tmpl.boundingRadius * dt * dt);
-      massRatio[i] = mass.sum() / (3.0 * tmpl.mass);
-      // The scaled inertia changes from step to step with the stiffness. When it grows, carry
-      // momentum rather than velocity across the change, so that a body entering a stiffer
-      // region slows down instead of gaining kinetic energy; when it shrinks keep the
-      // velocity (momentum would speed it up). Kinetic energy never grows (docs/engine.md).
-      for (int a = 0; a < 3; ++a) v[a] *= std::min(1.0, scaledMass_[i][a] / mass[a]);
-      omega *= std::min(1.0, scaledInertia_[i] / inertia);
-      scaledMass_[i] = mass;
-      scaledInertia_[i] = inertia;
-      Vec3 fd, md;
-      for (int a = 0; a < 3; ++a) {
-        fd[a] = force[a] - ic.localDamping * std::abs(force[a]) * sign(v[a]);
-        md[a] = torque[a] - ic.localDamping * std::abs(torque[a]) * sign(omega[a]);
-      }
-      v += fd.cwiseQuotient(mass) * dt;
-      omega += md / inertia * dt;
-      // Displacement cap (docs/engine.md): no point of the body moves more than `cap`.
-      const double cap = std::clamp(0.5 * (clearance - dm), ic.nearStepFraction * dm, ic.freeStep);
-      const double move = (v.norm() + omega.norm() * tmpl.boundingRadius) * dt;
-      if (move > cap) {
-        v *= cap / move;
-        omega *= cap / move;
-      }
-      // Approach to a wall the body does not touch yet (docs/engine.md): the largest
-      // approach of any vertex is at most half the remaining gap to d_m plus the spring
-      // compression that balances the load pushing the body, max(|F|, |M|/R_b) / K_n (its
-      // weight alone for a falling platelet), so a falling platelet lands softly instead of
-      // hitting the floor at free-fall pace, and a body pushed hard can close the gap.
-      // Only the approach is slowed: first the translation towards the wall, then, if its
-      // turning alone still brings a vertex too close, the rotation. Motion along the wall
-      // is kept. (Scaling the whole motion, with the weight as the load, froze a platelet
-      // that sat at d_m from a side wall: under the top wall it carried the whole load
-      // without passing it on, the runs' p_bottom ~ 1e-3 kPa under 1 MPa.)
-      if (params_.walls) {
-        const double load = std::max(force.norm(), torque.norm() / tmpl.boundingRadius);
-        const double landing =
-            load / wallContact_[static_cast<std::size_t>(config_.templateIds[i])].normalStiffness;
-        for (int w = 0; w < 6; ++w) {
-          const physics::WallContactForce& out = wallOut_[i][static_cast<std::size_t>(w)];
-          if (out.contact) continue;
-          if (out.gap > dm + ic.freeStep + 2.0 * tmpl.boundingRadius) continue;  // far away
-          const double allowed = 0.5 * std::max(out.gap - dm, 0.0) + landing;
-          // Approach of vertex k: (-n . v + -n . (omega x (x_k - c))) dt.
-          const Vec3 inward = wallPlane(w).normal;
-          const double translation = -inward.dot(v) * dt;
-          double rotation = -kInfinity;
-          for (const Vec3& x : world)
-            rotation = std::max(rotation, -inward.dot(omega.cross(x - c)) * dt);
-          if (translation + rotation <= allowed) continue;
-          if (rotation <= allowed) {
-            // Slow the translation towards the wall just enough (it stays >= 0).
-            v += inward * ((translation - (allowed - rotation)) / dt);
-          } else {
-            if (translation > 0) v += inward * (translation / dt);  // no translation towards it
-            omega *= (allowed - std::min(translation, 0.0)) / rotation;
-          }
-        }
-      }
-      step = v * dt;
-      turn = omega * dt;
-      const Mat3 rot = q.toRotationMatrix();
-      kinetic[i] = 0.5 * (tmpl.mass * v.squaredNorm() +
-                          omega.dot(rot * tmpl.inertia * rot.transpose() * omega));
-    }
-    config_.positions[i] += step;
-    q = rotated(q, turn);
-    lastDisplacement_[i] = step;
-    lastRotation_[i] = turn;
-    disp[i] = step.norm() + turn.norm() * tmpl.boundingRadius;
-    travel_[i] += disp[i];
+    loads_.force[i] = force;
+    loads_.torque[i] = torque;
+    loads_.scale[i] = scale;
+    loads_.supported[i] = supported ? 1 : 0;
+    loads_.inContact[i] = inContact ? 1 : 0;
+    loads_.clearance[i] = clearance;
+    loads_.farClearance[i] = far;
+    loads_.pairStiffness[i] = stiffness;
+    loads_.wallStiffness[i] = wallStiffness;
   }
+}
 
-  // Reductions in body order.
+void Simulation::moveBodies() {
+  const StepView view{library_, params_,  wallContact_,   config_.box, dt_,     loads_,
+                      pairs_,   pairOut_, bodyPairStart_, bodyPairs_,  wallOut_};
+  if (params_.integrator.mode == IntegratorMode::Dynamic) {
+    integrateDynamic(view, config_, motion_, report_);
+    return;
+  }
+  switch (params_.integrator.relaxation) {
+    case Relaxation::Block:
+      relaxBlock(view, config_, motion_, report_, nullptr);
+      break;
+    case Relaxation::Fire:
+      relaxBlock(view, config_, motion_, report_, &fire_);
+      break;
+    case Relaxation::DensityScaling:
+      relaxDensityScaling(view, config_, motion_, report_);
+      break;
+    case Relaxation::Capped:
+      relaxCapped(view, config_, motion_, report_);
+      break;
+  }
+}
+
+void Simulation::reduceStatistics(double topWallStep) {
+  const std::size_t n = config_.size();
   StepStats& st = stats_;
   st = StepStats{};
-  double sumNet = 0, sumScale = 0, sumMass = 0;
-  st.everyBodyInteracts = true;
   st.topWallClearance = kInfinity;
-  st.highestPoint = -kInfinity;
+  double sumNet = 0, sumScale = 0, sumMass = 0, worst = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    sumNet += netForce[i];
-    sumScale += scaleOf[i];
-    if (ratio[i] > st.maxForceRatio) {
-      st.maxForceRatio = ratio[i];
-      st.maxRatioBody = static_cast<int>(i);
+    const PlateletTemplate& tmpl = library_[config_.templateIds[i]];
+    const double net = loads_.force[i].norm();
+    const double unbalanced = std::max(net, loads_.torque[i].norm() / tmpl.boundingRadius);
+    sumNet += net;
+    sumScale += loads_.scale[i];
+    if (unbalanced > worst) {
+      worst = unbalanced;
+      st.maxForceBody = static_cast<int>(i);
     }
-    st.maxDisplacement = std::max(st.maxDisplacement, disp[i]);
-    if (!interacts[i]) {
-      st.everyBodyInteracts = false;
-      ++st.isolatedBodies;
+    const double bodyRatio = loads_.scale[i] > 0 ? unbalanced / loads_.scale[i] : 0.0;
+    if (bodyRatio > st.maxBodyRatio) {
+      st.maxBodyRatio = bodyRatio;
+      st.maxBodyRatioBody = static_cast<int>(i);
     }
-    st.kineticEnergy += kinetic[i];
-    sumMass += massRatio[i];
-    st.maxInertiaRatio = std::max(st.maxInertiaRatio, massRatio[i]);
+    if (report_.displacement[i] > st.maxDisplacement) {
+      st.maxDisplacement = report_.displacement[i];
+      st.maxDisplacementBody = static_cast<int>(i);
+    }
+    if (!loads_.supported[i]) ++st.unsupportedBodies;
+    st.kineticEnergy += report_.kinetic[i];
+    sumMass += report_.massRatio[i];
+    st.maxInertiaRatio = std::max(st.maxInertiaRatio, report_.massRatio[i]);
     if (params_.walls) {
-      for (int w = 0; w < 6; ++w) {
-        const physics::WallContactForce& out = wallOut_[i][static_cast<std::size_t>(w)];
-        if (out.contact) {
-          st.wallForce[static_cast<std::size_t>(w)] += out.force.dot(wallPlane(w).normal);
-          if (w == 5)
-            st.topWallStiffness +=
-                wallContact_[static_cast<std::size_t>(config_.templateIds[i])].normalStiffness;
-        }
+      for (const Wall w : kWalls) {
+        const physics::WallContactForce& out = wallOut_[i][w];
+        if (!out.contact) continue;
+        st.wallForce[w] += out.force.dot(wallPlane(config_.box, w).normal);
+        if (w == Wall::Top)
+          st.topWallStiffness +=
+              wallContact_[static_cast<std::size_t>(config_.templateIds[i])].normalStiffness;
       }
-      st.topWallClearance = std::min(st.topWallClearance, wallOut_[i][5].gap);
+      st.topWallClearance = std::min(st.topWallClearance, wallOut_[i][Wall::Top].gap);
     }
   }
   st.meanForceRatio = sumScale > 0 ? sumNet / sumScale : 0.0;
+  const double meanScale = n > 0 ? sumScale / static_cast<double>(n) : 0.0;
+  st.maxForceRatio = meanScale > 0 ? worst / meanScale : 0.0;
   st.inertiaRatio = n > 0 ? sumMass / static_cast<double>(n) : 1.0;
   kineticEnergy_ = st.kineticEnergy;
   for (const PairResult& r : pairOut_) {
@@ -492,16 +390,17 @@ void Simulation::integrateBodies(double topWallStep) {
 
   double maxTravel = 0;
   for (std::size_t i = 0; i < n; ++i)
-    maxTravel = std::max(maxTravel, travel_[i] - travelAtRebuild_[i]);
-  if (maxTravel > 0.5 * ic.skin) needRebuild_ = true;
+    maxTravel = std::max(maxTravel, motion_.travel[i] - motion_.travelAtRebuild[i]);
+  if (maxTravel > 0.5 * params_.integrator.skin) needRebuild_ = true;
 }
 
 void Simulation::step(double topWallStep) {
-  stats_.rebuilt = false;
   const bool rebuilt = needRebuild_;
   if (needRebuild_) rebuildPairs();
   computePairs();
-  integrateBodies(topWallStep);
+  gatherLoads();
+  moveBodies();
+  reduceStatistics(topWallStep);
   stats_.rebuilt = rebuilt;
   ++steps_;
 }
@@ -520,10 +419,10 @@ std::vector<PairSample> Simulation::pairSamples() const {
     s.force1 = r.force1;
     // The branch at the time of the forces: positions have moved by one step since; use
     // the positions before the step.
-    s.branch = (config_.positions[static_cast<std::size_t>(s.body1)] -
-                lastDisplacement_[static_cast<std::size_t>(s.body1)]) -
-               (config_.positions[static_cast<std::size_t>(s.body2)] -
-                lastDisplacement_[static_cast<std::size_t>(s.body2)]);
+    const std::size_t a = static_cast<std::size_t>(s.body1);
+    const std::size_t b = static_cast<std::size_t>(s.body2);
+    s.branch = (config_.positions[a] - motion_.lastDisplacement[a]) -
+               (config_.positions[b] - motion_.lastDisplacement[b]);
     out.push_back(s);
   }
   return out;
@@ -533,15 +432,15 @@ std::vector<WallSample> Simulation::wallSamples() const {
   std::vector<WallSample> out;
   if (!params_.walls) return out;
   for (std::size_t i = 0; i < config_.size(); ++i) {
-    for (int w = 0; w < 6; ++w) {
-      const physics::WallContactForce& f = wallOut_[i][static_cast<std::size_t>(w)];
+    for (const Wall w : kWalls) {
+      const physics::WallContactForce& f = wallOut_[i][w];
       if (!f.contact) continue;
       WallSample s;
       s.body = static_cast<int>(i);
-      s.wall = w;
+      s.wall = wallIndex(w);
       s.force = f.force;
       s.point = f.point;
-      s.centroid = config_.positions[i] - lastDisplacement_[i];
+      s.centroid = config_.positions[i] - motion_.lastDisplacement[i];
       out.push_back(s);
     }
   }
@@ -562,7 +461,7 @@ double Simulation::highestPoint() const {
 Vec3 Simulation::linearMomentum() const {
   Vec3 p = Vec3::Zero();
   for (std::size_t i = 0; i < config_.size(); ++i) {
-    p += library_[config_.templateIds[i]].mass * velocity_[i];
+    p += library_[config_.templateIds[i]].mass * motion_.velocity[i];
   }
   return p;
 }
@@ -573,8 +472,8 @@ Vec3 Simulation::angularMomentum() const {
     const double m = library_[config_.templateIds[i]].mass;
     // Leapfrog: x^{n+1} = x^n + v^{n+1/2} dt; the conserved combination pairs x^n with
     // v^{n+1/2}, i.e. the position before the last drift.
-    const Vec3 x = config_.positions[i] - lastDisplacement_[i];
-    l += x.cross(m * velocity_[i]) + angularMomentum_[i];
+    const Vec3 x = config_.positions[i] - motion_.lastDisplacement[i];
+    l += x.cross(m * motion_.velocity[i]) + motion_.angularMomentum[i];
   }
   return l;
 }
@@ -593,295 +492,6 @@ double Simulation::contactEnergy() const {
     if (c.rollingStiffness > 0) e += 0.5 * h.rollingMoment.squaredNorm() / c.rollingStiffness;
   }
   return e;
-}
-
-// ---------------------------------------------------------------------------------------
-// Checkpoints (docs/checkpoints.md).
-
-namespace {
-
-void writeVec3s(checkpoint::ByteWriter& out, const std::vector<Vec3>& v) {
-  out.u64(v.size());
-  for (const Vec3& x : v) out.vec3(x);
-}
-
-void writeDoubles(checkpoint::ByteWriter& out, const std::vector<double>& v) {
-  out.u64(v.size());
-  for (const double x : v) out.f64(x);
-}
-
-void writeInts(checkpoint::ByteWriter& out, const std::vector<int>& v) {
-  out.u64(v.size());
-  for (const int x : v) out.i32(x);
-}
-
-std::vector<Vec3> readVec3s(checkpoint::ByteReader& in, std::size_t expected, const char* what) {
-  const std::size_t n = in.count(24);
-  if (n != expected) {
-    in.fail(std::string(what) + ": " + std::to_string(n) + " entries, expected " +
-            std::to_string(expected));
-  }
-  std::vector<Vec3> v(n);
-  for (Vec3& x : v) x = in.vec3();
-  return v;
-}
-
-std::vector<double> readDoubles(checkpoint::ByteReader& in, std::size_t expected,
-                                const char* what) {
-  const std::size_t n = in.count(8);
-  if (n != expected) {
-    in.fail(std::string(what) + ": " + std::to_string(n) + " entries, expected " +
-            std::to_string(expected));
-  }
-  std::vector<double> v(n);
-  for (double& x : v) x = in.f64();
-  return v;
-}
-
-std::vector<int> readInts(checkpoint::ByteReader& in) {
-  std::vector<int> v(in.count(4));
-  for (int& x : v) x = in.i32();
-  return v;
-}
-
-void writeWallForce(checkpoint::ByteWriter& out, const physics::WallContactForce& f) {
-  out.boolean(f.contact);
-  out.vec3(f.force);
-  out.vec3(f.point);
-  out.f64(f.overlap);
-  out.f64(f.gap);
-}
-
-physics::WallContactForce readWallForce(checkpoint::ByteReader& in) {
-  physics::WallContactForce f;
-  f.contact = in.boolean();
-  f.force = in.vec3();
-  f.point = in.vec3();
-  f.overlap = in.f64();
-  f.gap = in.f64();
-  return f;
-}
-
-}  // namespace
-
-void Simulation::saveState(checkpoint::ByteWriter& out) const {
-  const std::size_t n = config_.size();
-  out.tag("SIM1");
-  out.u64(n);
-  out.u64(static_cast<std::uint64_t>(library_.size()));
-  out.f64(dt_);
-  out.i64(steps_);
-  // Configuration and box.
-  for (std::size_t i = 0; i < n; ++i) {
-    out.i32(config_.templateIds[i]);
-    out.vec3(config_.positions[i]);
-    out.quat(config_.orientations[i]);
-  }
-  out.vec3(config_.box.lower);
-  out.vec3(config_.box.upper);
-  // Per-body integrator state.
-  writeVec3s(out, velocity_);
-  writeVec3s(out, angularVelocity_);
-  writeVec3s(out, angularMomentum_);
-  writeVec3s(out, lastDisplacement_);
-  writeVec3s(out, lastRotation_);
-  writeDoubles(out, travel_);
-  writeDoubles(out, travelAtRebuild_);
-  writeVec3s(out, scaledMass_);
-  writeDoubles(out, scaledInertia_);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int w = 0; w < 6; ++w) {
-      out.vec3(wallHistory_[i][static_cast<std::size_t>(w)].shearForce);
-      writeWallForce(out, wallOut_[i][static_cast<std::size_t>(w)]);
-    }
-  }
-  // Pairs.
-  out.tag("PAIR");
-  out.u64(pairs_.size());
-  for (const PairRecord& r : pairs_) {
-    out.i32(r.body1);
-    out.i32(r.body2);
-    out.i32(r.gjk.count);
-    for (int k = 0; k < 4; ++k) {
-      out.i32(r.gjk.idA[static_cast<std::size_t>(k)]);
-      out.i32(r.gjk.idB[static_cast<std::size_t>(k)]);
-    }
-    out.vec3(r.history.shearForce);
-    out.vec3(r.history.rollingMoment);
-    out.vec3(r.history.normal);
-    out.f64(r.distance);
-    out.f64(r.travel1);
-    out.f64(r.travel2);
-    out.boolean(r.known);
-  }
-  out.u64(pairOut_.size());
-  for (const PairResult& r : pairOut_) {
-    out.boolean(r.evaluated);
-    out.boolean(r.interacting);
-    out.boolean(r.contact);
-    out.f64(r.theta);
-    out.f64(r.distanceBound);
-    out.f64(r.stiffness);
-    out.f64(r.overlap);
-    out.f64(r.forceMagnitude);
-    out.vec3(r.force1);
-    out.vec3(r.torque1);
-    out.vec3(r.torque2);
-  }
-  writeInts(out, bodyPairStart_);
-  writeInts(out, bodyPairs_);
-  out.boolean(needRebuild_);
-  // The last step's statistics and the kinetic-energy bookkeeping.
-  out.tag("STAT");
-  const StepStats& st = stats_;
-  out.f64(st.meanForceRatio);
-  out.f64(st.maxForceRatio);
-  out.i32(st.maxRatioBody);
-  out.f64(st.maxDisplacement);
-  out.boolean(st.everyBodyInteracts);
-  out.i32(st.isolatedBodies);
-  out.f64(st.kineticEnergy);
-  out.f64(st.inertiaRatio);
-  out.f64(st.maxInertiaRatio);
-  for (const double f : st.wallForce) out.f64(f);
-  out.f64(st.topWallStiffness);
-  out.f64(st.topWallClearance);
-  out.f64(st.highestPoint);
-  out.i32(st.candidatePairs);
-  out.i32(st.evaluatedPairs);
-  out.i32(st.interactingPairs);
-  out.i32(st.contactPairs);
-  out.boolean(st.rebuilt);
-  out.f64(kineticEnergy_);
-  out.f64(lastHalfKinetic_);
-}
-
-void Simulation::restoreState(checkpoint::ByteReader& in) {
-  in.tag("SIM1");
-  const std::size_t n = in.count(4 + 24 + 32);
-  // The broad-phase tree gets every body's box at the next rebuildPairs() (see the header),
-  // so its leaves only have to exist for no more bodies than there are now.
-  if (tree_.size() > static_cast<int>(n)) in.fail("restored into a simulation with more platelets");
-  const std::uint64_t templates = in.u64();
-  if (templates != static_cast<std::uint64_t>(library_.size())) {
-    in.fail("the checkpoint has " + std::to_string(templates) + " templates, the scenario " +
-            std::to_string(library_.size()));
-  }
-  dt_ = in.f64();
-  steps_ = in.i64();
-  Configuration c;
-  c.templateIds.resize(n);
-  c.positions.resize(n);
-  c.orientations.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    c.templateIds[i] = in.i32();
-    if (c.templateIds[i] < 0 || c.templateIds[i] >= library_.size()) {
-      in.fail("platelet " + std::to_string(i) + " has template " +
-              std::to_string(c.templateIds[i]));
-    }
-    c.positions[i] = in.vec3();
-    c.orientations[i] = in.quat();
-  }
-  c.box.lower = in.vec3();
-  c.box.upper = in.vec3();
-  config_ = std::move(c);
-  velocity_ = readVec3s(in, n, "velocities");
-  angularVelocity_ = readVec3s(in, n, "angular velocities");
-  angularMomentum_ = readVec3s(in, n, "angular momenta");
-  lastDisplacement_ = readVec3s(in, n, "last displacements");
-  lastRotation_ = readVec3s(in, n, "last rotations");
-  travel_ = readDoubles(in, n, "travel counters");
-  travelAtRebuild_ = readDoubles(in, n, "travel counters at the last rebuild");
-  scaledMass_ = readVec3s(in, n, "scaled masses");
-  scaledInertia_ = readDoubles(in, n, "scaled inertias");
-  wallHistory_.assign(n, {});
-  wallOut_.assign(n, {});
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int w = 0; w < 6; ++w) {
-      wallHistory_[i][static_cast<std::size_t>(w)].shearForce = in.vec3();
-      wallOut_[i][static_cast<std::size_t>(w)] = readWallForce(in);
-    }
-  }
-
-  in.tag("PAIR");
-  const int bodies = static_cast<int>(n);
-  pairs_.assign(in.count(8 + 4 + 32 + 72 + 25), PairRecord{});
-  for (PairRecord& r : pairs_) {
-    r.body1 = in.i32();
-    r.body2 = in.i32();
-    if (r.body1 < 0 || r.body2 <= r.body1 || r.body2 >= bodies) {
-      in.fail("a pair record (" + std::to_string(r.body1) + ", " + std::to_string(r.body2) +
-              ") does not fit " + std::to_string(n) + " platelets");
-    }
-    r.gjk.count = in.i32();
-    for (int k = 0; k < 4; ++k) {
-      r.gjk.idA[static_cast<std::size_t>(k)] = static_cast<std::int16_t>(in.i32());
-      r.gjk.idB[static_cast<std::size_t>(k)] = static_cast<std::int16_t>(in.i32());
-    }
-    r.history.shearForce = in.vec3();
-    r.history.rollingMoment = in.vec3();
-    r.history.normal = in.vec3();
-    r.distance = in.f64();
-    r.travel1 = in.f64();
-    r.travel2 = in.f64();
-    r.known = in.boolean();
-  }
-  pairOut_.assign(in.count(3 + 40 + 72), PairResult{});
-  if (pairOut_.size() != pairs_.size()) in.fail("pair results do not match the pair records");
-  for (PairResult& r : pairOut_) {
-    r.evaluated = in.boolean();
-    r.interacting = in.boolean();
-    r.contact = in.boolean();
-    r.theta = in.f64();
-    r.distanceBound = in.f64();
-    r.stiffness = in.f64();
-    r.overlap = in.f64();
-    r.forceMagnitude = in.f64();
-    r.force1 = in.vec3();
-    r.torque1 = in.vec3();
-    r.torque2 = in.vec3();
-  }
-  bodyPairStart_ = readInts(in);
-  bodyPairs_ = readInts(in);
-  needRebuild_ = in.boolean();
-  // The CSR lists must index the pairs (unless a rebuild replaces them before any use).
-  if (!needRebuild_) {
-    if (bodyPairStart_.size() != n + 1 || bodyPairStart_.front() != 0 ||
-        bodyPairStart_.back() != static_cast<int>(bodyPairs_.size()) ||
-        bodyPairs_.size() != 2 * pairs_.size()) {
-      in.fail("the per-body pair lists do not match the pair records");
-    }
-    for (const int entry : bodyPairs_) {
-      if (entry < 0 || static_cast<std::size_t>(entry >> 1) >= pairs_.size())
-        in.fail("a per-body pair list entry is out of range");
-    }
-  }
-
-  in.tag("STAT");
-  StepStats& st = stats_;
-  st = StepStats{};
-  st.meanForceRatio = in.f64();
-  st.maxForceRatio = in.f64();
-  st.maxRatioBody = in.i32();
-  st.maxDisplacement = in.f64();
-  st.everyBodyInteracts = in.boolean();
-  st.isolatedBodies = in.i32();
-  st.kineticEnergy = in.f64();
-  st.inertiaRatio = in.f64();
-  st.maxInertiaRatio = in.f64();
-  for (double& f : st.wallForce) f = in.f64();
-  st.topWallStiffness = in.f64();
-  st.topWallClearance = in.f64();
-  st.highestPoint = in.f64();
-  st.candidatePairs = in.i32();
-  st.evaluatedPairs = in.i32();
-  st.interactingPairs = in.i32();
-  st.contactPairs = in.i32();
-  st.rebuilt = in.boolean();
-  kineticEnergy_ = in.f64();
-  lastHalfKinetic_ = in.f64();
-  // The broad-phase tree gets every body's box at the next rebuildPairs() (see the header),
-  // so its leaves only have to exist for no more bodies than there are now.
 }
 
 }  // namespace claydem::engine

@@ -1,25 +1,19 @@
-// The simulation state and one step of the pipeline (SPEC 9, 10; docs/engine.md):
+// The simulation state and one step of the pipeline (SPEC 9, 10; docs/engine.md), in stages:
 //
-//   broad phase (AABB tree, boxes inflated by (cut-off + skin)/2, rebuilt only when some
-//   body has travelled more than skin/2)  ->  narrow phase per candidate (skipped while a
-//   conservative bound keeps the pair beyond the cut-off; otherwise the prism GJK,
-//   warm-started from the pair's cache)  ->  pair law (physics::evaluatePairStep, with the
-//   pair's contact history)  ->  gather per body in a fixed order (CSR lists sorted by pair
-//   index) plus walls and gravity  ->  integrate.
+//   1. pairs      broad phase (AABB tree, boxes inflated by (cut-off + skin)/2, rebuilt only
+//                 when some body has travelled more than skin/2), narrow phase per candidate
+//                 (skipped while a conservative bound keeps the pair beyond the cut-off;
+//                 otherwise the prism GJK, warm-started), and the pair law
+//                 (physics::evaluatePairStep with the pair's contact history);
+//   2. loads      per body, in a fixed order: its pairs (CSR lists sorted by pair index), its
+//                 wall contacts (walls.hpp), gravity -> BodyLoads (body_state.hpp);
+//   3. motion     one integrator (relaxation/relaxation.hpp): dynamic, or one of the
+//                 quasi-static relaxations (block by default);
+//   4. statistics StepStats reduced in body order (step_stats.hpp), the top wall's move and
+//                 the rebuild trigger.
 //
 // Every parallel loop writes only its own slots and every sum runs in a fixed order, so the
 // result is bitwise identical for any number of OpenMP threads (SPEC 10).
-//
-// Two integrators:
-//  - dynamic: true masses and the full inertia tensor, no damping; leapfrog for the centroid
-//    and for the world angular momentum (which makes linear and angular momentum exact to
-//    round-off when forces and torques balance pairwise); for validation.
-//  - quasi-static: PFC's local non-viscous damping and per-body inertia scaling, mass
-//    per axis a, m_i,a = max(m_true, s (k_i + w_i,a) dt^2), and a scalar rotational inertia
-//    max(I_max, s (k_i + sum_a w_i,a) R_b^2 dt^2), k_i the sum of the body's pair
-//    stiffnesses (which include the DLVO stiffness), w_i,a that of its walls normal to axis
-//    a, s = stiffness_safety; plus a per-body displacement cap from its clearance
-//    (docs/engine.md).
 #pragma once
 
 #include <array>
@@ -28,13 +22,17 @@
 
 #include "engine/assembly/configuration.hpp"
 #include "engine/config/scenario_config.hpp"
+#include "engine/core/body_state.hpp"
+#include "engine/core/pair_records.hpp"
 #include "engine/core/platelet_library.hpp"
+#include "engine/core/relaxation/relaxation.hpp"
+#include "engine/core/simulation_params.hpp"
+#include "engine/core/step_stats.hpp"
+#include "engine/core/walls.hpp"
 #include "engine/observe/observables.hpp"
 #include "geometry/aabb_tree.hpp"
-#include "geometry/prism_distance.hpp"
 #include "physics/laws/wall_contact.hpp"
 #include "physics/medium.hpp"
-#include "physics/pair_interaction.hpp"
 
 namespace claydem::engine {
 
@@ -42,57 +40,6 @@ namespace checkpoint {
 class ByteWriter;
 class ByteReader;
 }  // namespace checkpoint
-
-struct SimulationParams {
-  physics::MediumParams medium;
-  physics::InteractionParams interaction;
-  IntegratorConfig integrator;
-  double buoyantDensity = 1650e-6;   // [ag/nm^3]
-  double inertialDensity = 1650e-6;  // [ag/nm^3]
-  double wallFriction = 0;
-  bool walls = true;  // false: an unbounded cloud (the dynamic-mode tests)
-};
-
-// Per-pair record, kept across steps in (i, j) order.
-struct PairRecord {
-  int body1 = 0, body2 = 0;         // body1 < body2; n_c points from 2 towards 1
-  geometry::PrismGjkCache gjk;      // warm start of the exact distance
-  physics::ContactHistory history;  // shear force and rolling moment (SPEC 8)
-  double distance = 0;              // last exact net distance d_n [nm]
-  double travel1 = 0, travel2 = 0;  // the bodies' travel counters at that time [nm]
-  bool known = false;               // `distance` has been computed
-};
-
-// What one pair produced this step.
-struct PairResult {
-  bool evaluated = false;    // forces computed (within the cut-off or in contact)
-  bool interacting = false;  // non-zero DL, vdW or contact force
-  bool contact = false;
-  double theta = 0;
-  double distanceBound = 0;   // a lower bound on d_n now [nm]
-  double stiffness = 0;       // [pN/nm]
-  double overlap = 0;         // u_n [nm] (contact only)
-  double forceMagnitude = 0;  // |F1| [pN]
-  Vec3 force1 = Vec3::Zero(), torque1 = Vec3::Zero(), torque2 = Vec3::Zero();
-};
-
-struct StepStats {
-  double meanForceRatio = 0;  // sum |F_net| / sum (force scale), SPEC 10
-  double maxForceRatio = 0;   // largest per-body ratio
-  int maxRatioBody = -1;
-  double maxDisplacement = 0;  // largest point displacement of a body this step [nm]
-  bool everyBodyInteracts = false;
-  int isolatedBodies = 0;
-  double kineticEnergy = 0;  // with the true masses [zJ]
-  double inertiaRatio = 1;   // mean scaled / true mass (quasi-static)
-  double maxInertiaRatio = 1;
-  std::array<double, 6> wallForce{};  // normal force the platelets exert on each wall [pN]
-  double topWallStiffness = 0;        // sum of K_n of the top-wall contacts [pN/nm]
-  double topWallClearance = 0;        // lowest gap between any platelet and the top wall [nm]
-  double highestPoint = 0;            // highest platelet vertex [nm]
-  int candidatePairs = 0, evaluatedPairs = 0, interactingPairs = 0, contactPairs = 0;
-  bool rebuilt = false;
-};
 
 class Simulation {
  public:
@@ -112,8 +59,8 @@ class Simulation {
   const StepStats& stats() const { return stats_; }
 
   // Velocities (world frame): the centroid [nm/ns] and the angular velocity [rad/ns].
-  std::vector<Vec3>& velocities() { return velocity_; }
-  std::vector<Vec3>& angularVelocities() { return angularVelocity_; }
+  std::vector<Vec3>& velocities() { return motion_.velocity; }
+  std::vector<Vec3>& angularVelocities() { return motion_.angularVelocity; }
   // Sets the angular velocity and the matching angular momentum (dynamic mode).
   void setAngularVelocity(std::size_t body, const Vec3& omega);
 
@@ -126,11 +73,11 @@ class Simulation {
   // Guards (engine/core/guards.cpp)
   // Read-only views of the body velocities and of the last step's wall contacts, per body
   // and wall (xmin, xmax, ymin, ymax, zmin, zmax; all default when walls are off).
-  const std::vector<Vec3>& velocities() const { return velocity_; }
-  const std::vector<Vec3>& angularVelocities() const { return angularVelocity_; }
-  const std::vector<std::array<physics::WallContactForce, 6>>& wallContacts() const {
-    return wallOut_;
-  }
+  const std::vector<Vec3>& velocities() const { return motion_.velocity; }
+  const std::vector<Vec3>& angularVelocities() const { return motion_.angularVelocity; }
+  const std::vector<PerWall<physics::WallContactForce>>& wallContacts() const { return wallOut_; }
+  // What acted on each body in the last step (forces, torques, force scales, support).
+  const BodyLoads& loads() const { return loads_; }
 
   // Dynamic-mode invariants (true masses).
   Vec3 linearMomentum() const;
@@ -147,12 +94,15 @@ class Simulation {
   void setTopWall(double z) { config_.box.upper.z() = z; }
   // Highest point of any platelet [nm].
   double highestPoint() const;
+  // FIRE's global state (integrator.relaxation: fire).
+  const FireState& fireState() const { return fire_; }
 
   // Checkpoints (docs/checkpoints.md): the complete dynamic state, doubles as their exact
   // bits, so that a restored simulation continues bit for bit. Saved: the configuration and
   // box (the moved top wall included), dt and the step count, every per-body array of the
   // integrator (velocities, angular momenta, last displacements and rotations, travel
-  // counters, scaled inertia, wall contact histories and outputs), the pair records (pair
+  // counters, scaled and block masses, FIRE's state, wall contact histories and outputs),
+  // the pair records (pair
   // list, contact histories, GJK warm-start simplices, last distances and travel counters),
   // the last step's pair results and statistics (the servo and the records read them), the
   // CSR lists, the rebuild flag and the kinetic-energy bookkeeping. Not saved: the AABB
@@ -167,10 +117,12 @@ class Simulation {
   void restoreState(checkpoint::ByteReader& in);
 
  private:
+  // The stages of step().
   void rebuildPairs();
   void computePairs();
-  void integrateBodies(double topWallStep);
-  physics::WallPlane wallPlane(int wall) const;
+  void gatherLoads();
+  void moveBodies();
+  void reduceStatistics(double topWallStep);
 
   PlateletLibrary library_;
   Configuration config_;
@@ -179,14 +131,12 @@ class Simulation {
   double dt_ = 0;
   long long steps_ = 0;
 
-  // Hot body state (SoA).
-  std::vector<Vec3> velocity_, angularVelocity_, angularMomentum_;
-  std::vector<Vec3> lastDisplacement_, lastRotation_;
-  std::vector<double> travel_, travelAtRebuild_;
-  std::vector<Vec3> scaledMass_;       // quasi-static translational mass per axis, last step
-  std::vector<double> scaledInertia_;  // quasi-static rotational inertia of the last step
-  std::vector<std::array<physics::WallContactHistory, 6>> wallHistory_;
-  std::vector<std::array<physics::WallContactForce, 6>> wallOut_;
+  // Per-body state (SoA).
+  BodyMotion motion_;
+  BodyLoads loads_;
+  BodyStepReport report_;
+  FireState fire_;
+  std::vector<PerWall<physics::WallContactForce>> wallOut_;
 
   // Pairs in (i, j) order and each body's pairs as (k, sign) sorted by k (CSR).
   std::vector<PairRecord> pairs_;

@@ -20,6 +20,7 @@
 #include "engine/checkpoint/checkpoint.hpp"
 #include "engine/checkpoint/checksum.hpp"
 #include "engine/core/guards.hpp"
+#include "engine/core/rest_criteria.hpp"
 #include "engine/core/simulation.hpp"
 #include "engine/output/atomic_file.hpp"
 #include "engine/output/state_files.hpp"
@@ -71,9 +72,13 @@ class Progress {
   double last_ = -1e9;
 };
 
-bool atRest(const StepStats& st, const SedimentationConfig& sc) {
-  return st.everyBodyInteracts && st.meanForceRatio < sc.meanForceRatio &&
-         st.maxForceRatio < sc.maxForceRatio && st.maxDisplacement < sc.restStep;
+RestCriteria restCriteria(const ScenarioConfig& config) {
+  RestCriteria c;
+  c.meanForceRatio = config.rest.meanForceRatio;
+  c.maxForceRatio = config.rest.maxForceRatio;
+  c.maxStep = config.rest.maxStep;
+  c.stressTolerance = config.compression.stressTolerance;
+  return c;
 }
 
 std::string levelName(int index, double pressure) {
@@ -142,6 +147,12 @@ struct ProtocolState {
   bool levelDone = false;           // its loop has ended (its record is pending)
   bool levelConverged = false;
   long long compSteps = 0;
+  // The top wall's stress summed over the current check window (its mean is the stress the
+  // rest criteria compare with the target) [MPa], and the steps in it.
+  double windowStress = 0;
+  long long windowSteps = 0;
+  double lastWindowStress = 0;  // the mean over the last complete window [MPa]
+  std::string restFailed;       // the criteria the last check found unmet
   int levelsConverged = 0;
   std::vector<std::string> levelJson;  // summary.json entries of the finished levels
   double nextRecord = 0;               // strain control: strain of the next record
@@ -164,6 +175,10 @@ struct ProtocolState {
     out.boolean(levelDone);
     out.boolean(levelConverged);
     out.i64(compSteps);
+    out.f64(windowStress);
+    out.i64(windowSteps);
+    out.f64(lastWindowStress);
+    out.string(restFailed);
     out.i32(levelsConverged);
     out.u64(levelJson.size());
     for (const std::string& s : levelJson) out.string(s);
@@ -192,6 +207,10 @@ struct ProtocolState {
     levelDone = in.boolean();
     levelConverged = in.boolean();
     compSteps = in.i64();
+    windowStress = in.f64();
+    windowSteps = in.i64();
+    lastWindowStress = in.f64();
+    restFailed = in.string();
     levelsConverged = in.i32();
     levelJson.assign(in.count(8), std::string());
     for (std::string& j : levelJson) j = in.string();
@@ -500,7 +519,7 @@ void Run::betweenSteps() {
     checkpointNow("periodic");
     return;
   }
-  if (config_.guards.enabled && steps % config_.sedimentation.checkEvery == 0) {
+  if (config_.guards.enabled && steps % config_.rest.checkEvery == 0) {
     takeSnapshot("last good state");
   }
 }
@@ -567,8 +586,11 @@ void Run::checkpointNow(const std::string& reason) {
 }
 
 void Run::sedimentation() {
-  // Settle under gravity until at rest (SPEC 10).
+  // Settle under gravity until at rest (SPEC 10): the stage ends at the first check that
+  // meets the rest criteria; max_steps is a safety net, and a stage that reaches it says so.
   const SedimentationConfig& sc = config_.sedimentation;
+  const RestCriteria criteria = restCriteria(config_);
+  const int checkEvery = config_.rest.checkEvery;
   const Clock::time_point sessionStart = Clock::now();
   const long long firstStep = state_.sedSteps;
   while (!state_.sedimentationDone) {
@@ -583,16 +605,18 @@ void Run::sedimentation() {
       char name[32];
       std::snprintf(name, sizeof name, "sedimentation_%08lld", sim_->stepCount());
       Record r = observe(*sim_, "sedimentation", name);
+      r.stageSteps = state_.sedSteps;
       r.wallTime = totalWall();
       recorder_->record(*sim_, r);
     }
-    if (state_.sedSteps % sc.checkEvery == 0) {
+    if (state_.sedSteps % checkEvery == 0) {
       const double rate = static_cast<double>(state_.sedSteps - firstStep) / seconds(sessionStart);
-      progress_.update("sedimentation", sim_->stepCount(),
-                       voidRatio(sim_->library().prisms(), sim_->configuration()), 0.0,
+      progress_.update("sedimentation", sim_->stepCount(), bedVoidRatio(*sim_), 0.0,
                        st.maxForceRatio, rate,
                        static_cast<double>(sc.maxSteps - state_.sedSteps) / rate);
-      if (atRest(st, sc)) {
+      const RestVerdict verdict = checkRest(criteria, st);
+      state_.restFailed = verdict.failed;
+      if (verdict.atRest) {
         state_.settled = true;
         state_.sedimentationDone = true;
       }
@@ -602,15 +626,19 @@ void Run::sedimentation() {
 
   Record settled = observe(*sim_, "sedimentation", "sedimentation");
   settled.converged = state_.settled;
+  settled.stageSteps = state_.sedSteps;
+  settled.restFailed = state_.settled ? "" : state_.restFailed;
   settled.wallTime = totalWall();
   recorder_->record(*sim_, settled);
   state_.voidRatioAfterSedimentation = settled.bedVoidRatio;
   std::ostringstream msg;
-  msg << "sedimentation " << (state_.settled ? "at rest" : "stopped at max_steps, NOT at rest")
+  msg << "sedimentation "
+      << (state_.settled ? "at rest"
+                         : "stopped at max_steps, NOT at rest (" + state_.restFailed + ")")
       << " after " << state_.sedSteps << " steps (" << sedWall()
       << " s): e of the bed = " << settled.bedVoidRatio << ", C_N = " << settled.coordination.cn
       << ", mean ratio " << settled.meanForceRatio << ", max ratio " << settled.maxForceRatio
-      << ", isolated " << sim_->stats().isolatedBodies;
+      << ", unsupported " << settled.unsupported;
   progress_.message(msg.str());
 
   state_.wallSed = sedWall();
@@ -623,13 +651,14 @@ void Run::sedimentation() {
 
 void Run::compressionStress() {
   const CompressionConfig& cc = config_.compression;
+  const RestCriteria criteria = restCriteria(config_);
+  const int checkEvery = config_.rest.checkEvery;
   const double dm = config_.interaction.mechanicalGap;
   const double wallCap = config_.integrator.nearStepFraction * dm;
   const double area = sim_->box().crossSection();
-  const SedimentationConfig& sc = config_.sedimentation;
   auto wallStep = [&](double target) {
     const StepStats& st = sim_->stats();
-    const double pTop = st.wallForce[5] / area;
+    const double pTop = st.wallForce[Wall::Top] / area;
     if (st.topWallStiffness <= 0) {
       // Not touching yet: approach by half the remaining gap per step, at least 0.01 d_m
       // (so the approach ends), at most free_step. The first contact then overlaps by
@@ -660,18 +689,24 @@ void Run::compressionStress() {
       ++state_.levelSteps;
       ++state_.compSteps;
       const StepStats& st = sim_->stats();
-      if (state_.levelSteps % sc.checkEvery == 0) {
-        const double pTop = st.wallForce[5] / area;
+      const double pTop = st.wallForce[Wall::Top] / area;
+      state_.windowStress += pTop;
+      ++state_.windowSteps;
+      if (state_.levelSteps % checkEvery == 0) {
+        const double mean = state_.windowStress / static_cast<double>(state_.windowSteps);
+        state_.lastWindowStress = mean;
+        state_.windowStress = 0;
+        state_.windowSteps = 0;
         const double rate =
             static_cast<double>(state_.compSteps - firstStep) / seconds(sessionStart);
         const double done = static_cast<double>(level) + 0.5;
         const double eta = compWall() / done * (static_cast<double>(levels) - done);
         progress_.update(levelName(static_cast<int>(level), target), sim_->stepCount(),
                          voidRatio(sim_->library().prisms(), sim_->configuration()),
-                         pTop / kKiloPascal, st.maxForceRatio, rate, eta);
-        if (std::abs(pTop - target) < cc.stressTolerance * target &&
-            st.meanForceRatio < sc.meanForceRatio && st.maxForceRatio < sc.maxForceRatio &&
-            st.maxDisplacement < sc.restStep) {
+                         mean / kKiloPascal, st.maxForceRatio, rate, eta);
+        const RestVerdict verdict = checkRest(criteria, st, StressWindow{target, mean});
+        state_.restFailed = verdict.failed;
+        if (verdict.atRest) {
           state_.levelConverged = true;
           state_.levelDone = true;
         }
@@ -683,27 +718,39 @@ void Run::compressionStress() {
     Record r = observe(*sim_, "compression", levelName(static_cast<int>(level), target));
     r.targetPressure = target;
     r.converged = converged;
+    r.pTopWindow = state_.lastWindowStress;
+    r.stageSteps = state_.levelSteps;
+    r.restFailed = converged ? "" : state_.restFailed;
     r.wallTime = totalWall();
     recorder_->record(*sim_, r);
     state_.levelsConverged += converged ? 1 : 0;
     std::ostringstream msg;
     msg << "level " << level + 1 << "/" << levels << " " << target / kKiloPascal << " kPa "
-        << (converged ? "in equilibrium" : "NOT converged (max_steps_per_level)") << " after "
-        << state_.levelSteps << " steps (" << levelWall() << " s): p_top = " << r.pTop / kKiloPascal
-        << " kPa, e = " << r.voidRatio << ", C_N = " << r.coordination.cn
-        << ", I_F = " << r.fabricIndex;
+        << (converged ? "in equilibrium"
+                      : "NOT converged at max_steps_per_level (" + state_.restFailed + ")")
+        << " after " << state_.levelSteps << " steps (" << levelWall()
+        << " s): <p_top> = " << r.pTopWindow / kKiloPascal
+        << " kPa, p_bottom = " << r.pBottom / kKiloPascal
+        << " kPa, s_zz = " << r.contactStress(2, 2) / kKiloPascal << " kPa, e = " << r.voidRatio
+        << ", C_N = " << r.coordination.cn << ", I_F = " << r.fabricIndex;
     progress_.message(msg.str());
     std::ostringstream js;
     js << "{\"target_kPa\": " << jsonNumber(target / kKiloPascal)
-       << ", \"p_kPa\": " << jsonNumber(r.pTop / kKiloPascal)
-       << ", \"e\": " << jsonNumber(r.voidRatio)
+       << ", \"p_kPa\": " << jsonNumber(r.pTopWindow / kKiloPascal)
+       << ", \"p_bottom_kPa\": " << jsonNumber(r.pBottom / kKiloPascal)
+       << ", \"p_contact_kPa\": " << jsonNumber(r.contactStress(2, 2) / kKiloPascal)
+       << ", \"e\": " << jsonNumber(r.voidRatio) << ", \"CN\": " << jsonNumber(r.coordination.cn)
+       << ", \"IF\": " << jsonNumber(r.fabricIndex)
        << ", \"converged\": " << (converged ? "true" : "false")
-       << ", \"steps\": " << state_.levelSteps << "}";
+       << ", \"steps\": " << state_.levelSteps
+       << ", \"failed\": \"" << r.restFailed << "\"}";
     state_.levelJson.push_back(js.str());
     ++state_.level;
     state_.levelSteps = 0;
     state_.levelDone = false;
     state_.levelConverged = false;
+    state_.windowStress = 0;
+    state_.windowSteps = 0;
     state_.wallLevel = 0;
     levelClock_ = Clock::now();
     if (checkpointsOn()) checkpointNow("end of level " + std::to_string(level + 1));
@@ -721,7 +768,7 @@ void Run::compressionStrain() {
   for (;;) {
     const double strain = (h0 - sim_->box().height()) / h0;
     const StepStats& st = sim_->stats();
-    const double pTop = st.wallForce[5] / area;
+    const double pTop = st.wallForce[Wall::Top] / area;
     if (strain >= cc.finalStrain || (cc.finalStress > 0 && pTop >= cc.finalStress)) break;
     if (state_.compSteps >= cc.maxStepsPerLevel * 100) break;
     step(state_.compSteps == 0 ? 0.0 : -cc.strainPerStep * h0);
@@ -734,12 +781,12 @@ void Run::compressionStrain() {
       r.wallTime = totalWall();
       recorder_->record(*sim_, r);
     }
-    if (state_.compSteps % config_.sedimentation.checkEvery == 0) {
+    if (state_.compSteps % config_.rest.checkEvery == 0) {
       const double rate = static_cast<double>(state_.compSteps - firstStep) / seconds(sessionStart);
       const StepStats& now = sim_->stats();
       progress_.update("compression", sim_->stepCount(),
                        voidRatio(sim_->library().prisms(), sim_->configuration()),
-                       now.wallForce[5] / area / kKiloPascal, now.maxForceRatio, rate,
+                       now.wallForce[Wall::Top] / area / kKiloPascal, now.maxForceRatio, rate,
                        (cc.finalStrain - strain) / (cc.strainPerStep * rate));
     }
     betweenSteps();
@@ -749,9 +796,11 @@ void Run::compressionStrain() {
 void Run::finish() {
   const double compTime = compWall();
   state_.wallComp = compTime;
+  // C_c from the levels at rest only: a level that ended at its budget has no result.
   std::vector<CurvePoint> curve;
   for (const Record& r : recorder_->compression()) {
-    curve.push_back({r.targetPressure > 0 ? r.targetPressure : r.pTop, r.voidRatio});
+    if (r.converged)
+      curve.push_back({r.targetPressure > 0 ? r.targetPressure : r.pTop, r.voidRatio});
   }
   const long long totalSteps = sim_->stepCount();
   const double totalTime = totalWall();
@@ -768,13 +817,21 @@ void Run::finish() {
      << jsonNumber(recorder_->compression().empty() ? std::nan("")
                                                     : recorder_->compression().front().voidRatio)
      << ",\n"
+     << "  \"relaxation\": \"" << toString(config_.integrator.relaxation) << "\",\n"
      << "  \"sedimentation_at_rest\": " << (state_.settled ? "true" : "false") << ",\n"
+     << "  \"sedimentation_failed\": \""
+     << (recorder_->sedimentation().empty() ? std::string()
+                                            : recorder_->sedimentation().back().restFailed)
+     << "\",\n"
      << "  \"sedimentation_steps\": " << state_.sedSteps << ",\n"
      << "  \"sedimentation_wall_time_s\": " << jsonNumber(state_.wallSed) << ",\n"
      << "  \"compression_steps\": " << state_.compSteps << ",\n"
      << "  \"compression_wall_time_s\": " << jsonNumber(compTime) << ",\n"
+     << "  \"compression_levels\": " << state_.levelJson.size() << ",\n"
      << "  \"compression_levels_converged\": " << state_.levelsConverged << ",\n"
      << "  \"compression_index_Cc\": " << jsonNumber(compressionIndex(curve)) << ",\n"
+     << "  \"compression_index_Cc_definition\": \"slope of e vs log10 p over the converged "
+        "levels at or above 100 kPa\",\n"
      << "  \"time_step_s\": " << jsonNumber(sim_->timeStep() / units::kSecond) << ",\n"
      << "  \"steps\": " << totalSteps << ",\n"
      << "  \"wall_time_s\": " << jsonNumber(totalTime) << ",\n"

@@ -38,8 +38,8 @@ Record observe(const Simulation& sim, const std::string& stage, const std::strin
   const Box& box = c.box;
   const StepStats& st = sim.stats();
   const double area = box.crossSection();
-  r.pTop = st.wallForce[5] / area;
-  r.pBottom = st.wallForce[4] / area;
+  r.pTop = st.wallForce[Wall::Top] / area;
+  r.pBottom = st.wallForce[Wall::Floor] / area;
   const std::vector<PairSample> pairs = sim.pairSamples();
   r.contactStress = contactStress(pairs, sim.wallSamples(), box.volume());
   r.voidRatio = voidRatio(sim.library().prisms(), c);
@@ -50,6 +50,10 @@ Record observe(const Simulation& sim, const std::string& stage, const std::strin
   r.inclinations = inclinationHistogram(c);
   r.meanForceRatio = st.meanForceRatio;
   r.maxForceRatio = st.maxForceRatio;
+  r.maxBodyRatio = st.maxBodyRatio;
+  r.maxDisplacement = st.maxDisplacement;
+  r.unsupported = st.unsupportedBodies;
+  r.pTopWindow = r.pTop;
   r.kineticEnergy = st.kineticEnergy;
   r.inertiaRatio = st.inertiaRatio;
   r.height = box.height();
@@ -63,7 +67,8 @@ std::string recordsCsv(const std::vector<Record>& records) {
          "sxx_kPa,syy_kPa,szz_kPa,sxy_kPa,sxz_kPa,syz_kPa,e,e_bed,Iv,CN,CN_contact,n_interacting,"
          "n_contact,n_face_face,n_edge_face,n_other,IF,Fxx,Fyy,Fzz,Fxy,Fxz,Fyz";
   for (int b = 0; b < 9; ++b) out << ",incl_" << 10 * b << "_" << 10 * (b + 1);
-  out << ",mean_force_ratio,max_force_ratio,kinetic_energy_J,inertia_ratio,height_m\n";
+  out << ",mean_force_ratio,max_force_ratio,max_body_ratio,max_step_m,unsupported,"
+         "p_window_kPa,steps,kinetic_energy_J,inertia_ratio,height_m,rest_failed\n";
   for (const Record& r : records) {
     const Mat3& s = r.contactStress;
     const Mat3& f = r.fabric;
@@ -84,8 +89,11 @@ std::string recordsCsv(const std::vector<Record>& records) {
     }
     for (int count : r.inclinations) out << ',' << count;
     out << ',' << formatNumber(r.meanForceRatio) << ',' << formatNumber(r.maxForceRatio) << ','
-        << formatNumber(r.kineticEnergy / units::kJoule) << ',' << formatNumber(r.inertiaRatio)
-        << ',' << formatNumber(r.height / units::kMetre) << '\n';
+        << formatNumber(r.maxBodyRatio) << ',' << formatNumber(r.maxDisplacement / units::kMetre)
+        << ',' << r.unsupported << ',' << formatNumber(r.pTopWindow / kKiloPascal) << ','
+        << r.stageSteps << ',' << formatNumber(r.kineticEnergy / units::kJoule) << ','
+        << formatNumber(r.inertiaRatio) << ',' << formatNumber(r.height / units::kMetre) << ",\""
+        << r.restFailed << "\"\n";
   }
   return out.str();
 }
@@ -153,6 +161,12 @@ void writeRecord(checkpoint::ByteWriter& out, const Record& r) {
   for (const int k : r.inclinations) out.i32(k);
   out.f64(r.meanForceRatio);
   out.f64(r.maxForceRatio);
+  out.f64(r.maxBodyRatio);
+  out.f64(r.maxDisplacement);
+  out.i32(r.unsupported);
+  out.f64(r.pTopWindow);
+  out.i64(r.stageSteps);
+  out.string(r.restFailed);
   out.f64(r.kineticEnergy);
   out.f64(r.inertiaRatio);
   out.f64(r.height);
@@ -185,6 +199,12 @@ Record readRecord(checkpoint::ByteReader& in) {
   for (int& k : r.inclinations) k = in.i32();
   r.meanForceRatio = in.f64();
   r.maxForceRatio = in.f64();
+  r.maxBodyRatio = in.f64();
+  r.maxDisplacement = in.f64();
+  r.unsupported = in.i32();
+  r.pTopWindow = in.f64();
+  r.stageSteps = in.i64();
+  r.restFailed = in.string();
   r.kineticEnergy = in.f64();
   r.inertiaRatio = in.f64();
   r.height = in.f64();

@@ -28,8 +28,15 @@ struct Record {
   Mat3 fabric = Mat3::Zero();
   double fabricIndex = 0;
   std::array<int, 9> inclinations{};
+  // SPEC 10's rest criteria (engine/core/rest_criteria.hpp) at the recorded step.
   double meanForceRatio = 0, maxForceRatio = 0;
-  double kineticEnergy = 0;  // [zJ]
+  double maxBodyRatio = 0;     // diagnostic: the largest per-body |F| / S
+  double maxDisplacement = 0;  // largest point displacement in the last step [nm]
+  int unsupported = 0;         // platelets on which no pair force and no wall acts
+  double pTopWindow = 0;       // <p_top> over the last check window [MPa] (compression)
+  long long stageSteps = 0;    // steps the stage or level used
+  std::string restFailed;      // the criteria not met (empty when converged)
+  double kineticEnergy = 0;    // [zJ]
   double inertiaRatio = 1;
   double height = 0;  // box height [nm]
   double iv = 0;      // filled when the curve reaches 100 and 1000 kPa

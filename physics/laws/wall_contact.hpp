@@ -40,12 +40,25 @@ struct WallContactForce {
   Vec3 point = Vec3::Zero();  // point of application [nm]
   double overlap = 0;         // max_k u_k [nm]
   double gap = 0;             // min_k (n.x_k - c): the lowest vertex's distance [nm]
+  // Spread of the penetrating vertices about `point`, sum_k u_k (x_k - p)(x_k - p)^T / sum u_k
+  // [nm^2]: how far the contact extends, which sets how stiffly it resists tilting
+  // (the block inertia scaling, docs/engine.md).
+  Mat3 spread = Mat3::Zero();
+  Vec3 deepest = Vec3::Zero();  // the deepest vertex, where max_k u_k is measured [nm]
+  bool sliding = false;         // the Coulomb cap was active (no shear stiffness then)
 };
 
-// worldVertices: the platelet's vertices in the world frame. displacement: the body's
-// motion at the contact point this step (for the shear spring) [nm].
+// The body's motion over the last step, for the shear spring: its centroid now [nm], the
+// centroid's displacement [nm] and its turn [rad] (physics/rigid_increment.hpp).
+struct BodyStep {
+  Vec3 centroid = Vec3::Zero();
+  Vec3 displacement = Vec3::Zero();
+  Vec3 rotation = Vec3::Zero();
+};
+
+// worldVertices: the platelet's vertices in the world frame.
 WallContactForce evaluateWallContact(const std::vector<Vec3>& worldVertices, const WallPlane& wall,
-                                     const WallContactParams& params, const Vec3& pointDisplacement,
+                                     const WallContactParams& params, const BodyStep& lastStep,
                                      WallContactHistory& history);
 
 }  // namespace claydem::physics

@@ -28,7 +28,7 @@ PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 def write_run(folder, rows, name=None):
     os.makedirs(folder)
     header = ["state", "step", "IF", "e", "p_kPa", "target_kPa", "p_top_kPa", "Iv", "CN",
-              "CN_contact"]
+              "CN_contact", "converged", "p_window_kPa"]
     with open(os.path.join(folder, "compression.csv"), "w", newline="") as handle:
         writer = csv.writer(handle)
         writer.writerow(header)
@@ -49,7 +49,8 @@ def synthetic_curve():
         rows.append({"state": f"p{k:02d}", "step": 1000 * (k + 1), "IF": 0.22 + 0.03 * k,
                      "e": e, "p_kPa": 0.9 * p, "target_kPa": p, "p_top_kPa": 1.01 * p,
                      "Iv": "nan" if k == 3 else iv, "CN": 2.2 + 0.2 * k,
-                     "CN_contact": 0.5 + 0.15 * k})
+                     "CN_contact": 0.5 + 0.15 * k, "converged": 0 if k in (1, 2) else 1,
+                     "p_window_kPa": 1.005 * p})
     return rows
 
 

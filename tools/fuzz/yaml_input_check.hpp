@@ -112,6 +112,7 @@ inline std::string compareScenarios(const engine::ScenarioConfig& a,
   c.same("interaction.contact.radius", ia.contactRadius, ib.contactRadius);
   const engine::IntegratorConfig &ga = a.integrator, &gb = b.integrator;
   c.same("integrator.mode", ga.mode, gb.mode);
+  c.same("integrator.relaxation", ga.relaxation, gb.relaxation);
   c.same("integrator.local_damping", ga.localDamping, gb.localDamping);
   c.same("integrator.time_step", ga.timeStep, gb.timeStep);
   c.same("integrator.skin", ga.skin, gb.skin);
@@ -119,12 +120,14 @@ inline std::string compareScenarios(const engine::ScenarioConfig& a,
   c.same("integrator.near_step_fraction", ga.nearStepFraction, gb.nearStepFraction);
   c.same("integrator.gravity", ga.gravity, gb.gravity);
   c.same("integrator.stiffness_safety", ga.stiffnessSafety, gb.stiffnessSafety);
+  c.same("integrator.soft_mode_floor", ga.softModeFloor, gb.softModeFloor);
+  const engine::RestConfig &ra = a.rest, &rb = b.rest;
+  c.same("rest.mean_force_ratio", ra.meanForceRatio, rb.meanForceRatio);
+  c.same("rest.max_force_ratio", ra.maxForceRatio, rb.maxForceRatio);
+  c.same("rest.max_step", ra.maxStep, rb.maxStep);
+  c.same("rest.check_every", ra.checkEvery, rb.checkEvery);
   const engine::SedimentationConfig &sa = a.sedimentation, &sb = b.sedimentation;
-  c.same("sedimentation.mean_force_ratio", sa.meanForceRatio, sb.meanForceRatio);
-  c.same("sedimentation.max_force_ratio", sa.maxForceRatio, sb.maxForceRatio);
-  c.same("sedimentation.rest_step", sa.restStep, sb.restStep);
   c.same("sedimentation.max_steps", sa.maxSteps, sb.maxSteps);
-  c.same("sedimentation.check_every", sa.checkEvery, sb.checkEvery);
   c.same("sedimentation.record_every", sa.recordEvery, sb.recordEvery);
   const engine::CompressionConfig &ca = a.compression, &cb = b.compression;
   c.same("compression.enabled", ca.enabled, cb.enabled);

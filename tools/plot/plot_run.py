@@ -17,6 +17,11 @@ target_kPa, Iv, CN, CN_contact, IF when present) and writes four figures into DI
                C_N (dashed, when the CN_contact column is there)
   e_if.png     e against the fabric index I_F
 
+Every point of a state that was not at rest (converged = 0: the stage or level ended at its
+step budget) is crossed out with a red x in every figure, and the title says how many
+there are: such a point is a transient, not a result. The measured p is the top wall's
+stress averaged over the last rest-check window (p_window_kPa) where the file has it.
+
 Several run directories overlay, labelled by RUN_DIR/summary.json "name" if present, else
 by the folder name. Empty or non-numeric cells (an Iv that is not defined yet) and rows with
 p <= 0 on a log axis are left out; a run with a single row shows as a single marker. Needs
@@ -36,7 +41,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-COLUMNS = ("p_kPa", "target_kPa", "e", "Iv", "CN", "CN_contact", "IF")
+COLUMNS = ("p_kPa", "target_kPa", "p_window_kPa", "converged", "e", "Iv", "CN", "CN_contact",
+           "IF")
 REQUIRED = ("p_kPa", "e")
 
 
@@ -103,6 +109,32 @@ def plot_series(ax, x, y, **kwargs):
         ax.plot(x, y, **kwargs)
 
 
+def unconverged(data):
+    """A mask of the rows that were not at rest (all False without a converged column)."""
+    flags = data.get("converged")
+    if flags is None:
+        return np.zeros(len(data["e"]), dtype=bool)
+    return np.isfinite(flags) & (flags == 0)
+
+
+def mark_unconverged(ax, runs, x_of, y_of, positive_x=False):
+    """Crosses out the points of states not at rest; returns how many there were."""
+    count = 0
+    for label, data in runs:
+        mask = unconverged(data)
+        if not np.any(mask):
+            continue
+        x, y = finite_pairs(x_of(data)[mask], y_of(data)[mask], positive_x)
+        if len(x):
+            ax.plot(x, y, linestyle="none", marker="x", markersize=9, markeredgewidth=2,
+                    color="red", label="NOT at rest (step budget)" if count == 0 else None)
+            count += len(x)
+    if count:
+        ax.set_title(f"{count} point(s) NOT at rest: transients, not results", color="red",
+                     fontsize=9)
+    return count
+
+
 def style(index):
     return {"color": f"C{index % 10}", "marker": "o", "markersize": 4, "linewidth": 1.5}
 
@@ -129,10 +161,12 @@ def plot_e_logp(runs, path):
         x, y = finite_pairs(stress, data["e"], positive_x=True)
         plot_series(ax, x, y, label=label, **style(i))
         if targeted:
-            x, y = finite_pairs(data["p_kPa"], data["e"], positive_x=True)
+            measured = data.get("p_window_kPa", data["p_kPa"])
+            x, y = finite_pairs(measured, data["e"], positive_x=True)
             if len(x):
                 ax.plot(x, y, linestyle="none", marker="o", markersize=5, markerfacecolor="none",
                         color=f"C{i % 10}", label=f"{label}: measured p (top wall)")
+    mark_unconverged(ax, runs, lambda d: stress_of(d)[0], lambda d: d["e"], positive_x=True)
     ax.set_xscale("log")
     ax.set_xlabel(stress_label(runs))
     ax.set_ylabel("void ratio e")
@@ -155,6 +189,8 @@ def plot_iv_logp(runs, path):
     grid = np.logspace(math.log10(low), math.log10(high), 200)
     ax.plot(grid, burland_icl(grid), color="black", linestyle="--", linewidth=1.2,
             label="ICL (Burland 1990)")
+    mark_unconverged(ax, [(label, data) for label, data in runs if "Iv" in data],
+                     lambda d: stress_of(d)[0], lambda d: d["Iv"], positive_x=True)
     ax.set_xscale("log")
     ax.set_xlabel(stress_label(runs))
     ax.set_ylabel("void index $I_v$")
@@ -173,6 +209,8 @@ def plot_e_against(runs, path, column, xlabel, dashed_column=None):
             x, y = finite_pairs(data[dashed_column], data["e"])
             plot_series(ax, x, y, linestyle="--", label=f"{label} (mechanical contacts)",
                         **{**style(i), "marker": "s", "markersize": 3})
+    mark_unconverged(ax, [(label, data) for label, data in runs if column in data],
+                     lambda d: d[column], lambda d: d["e"])
     ax.set_xlabel(xlabel)
     ax.set_ylabel("void ratio e")
     finish(fig, ax, path)

@@ -4,7 +4,8 @@ scenario: {name: small}
 platelets: {count: 24}
 box: {initial_void_ratio: 12.0, seed: 7, lateral_size: 2.5 um}
 medium: {concentration: 0.16 mol/L}
-sedimentation: {max_steps: 1500, record_every: 500, check_every: 50}
+sedimentation: {max_steps: 1500, record_every: 500}
+rest: {check_every: 50}
 compression:
   levels: [1 kPa, 10 kPa, 100 kPa]
   max_steps_per_level: 300

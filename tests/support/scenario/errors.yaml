@@ -17,7 +17,7 @@ integrator:
   skin: 0 nm
   free_step: -5 nm
   near_step_fraction: 1.5
-sedimentation:
+rest:
   mean_force_ratio: 0
   check_every: 2.5
 compression:

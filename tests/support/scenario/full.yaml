@@ -30,12 +30,14 @@ integrator:
   near_step_fraction: 0.25
   gravity: 0 m/s^2
   stiffness_safety: 2
-sedimentation:
+  relaxation: fire
+rest:
   mean_force_ratio: 1e-5
   max_force_ratio: 0.001
-  rest_step: 1 pm
-  max_steps: 1000000
+  max_step: 1 pm
   check_every: 10
+sedimentation:
+  max_steps: 1000000
   record_every: 500
 compression:
   control: strain

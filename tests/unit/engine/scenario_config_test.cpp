@@ -64,11 +64,12 @@ void expectSame(const ScenarioConfig& a, const ScenarioConfig& b) {
   EXPECT_EQ(a.integrator.nearStepFraction, b.integrator.nearStepFraction);
   EXPECT_EQ(a.integrator.gravity, b.integrator.gravity);
   EXPECT_EQ(a.integrator.stiffnessSafety, b.integrator.stiffnessSafety);
-  EXPECT_EQ(a.sedimentation.meanForceRatio, b.sedimentation.meanForceRatio);
-  EXPECT_EQ(a.sedimentation.maxForceRatio, b.sedimentation.maxForceRatio);
-  EXPECT_EQ(a.sedimentation.restStep, b.sedimentation.restStep);
+  EXPECT_EQ(a.integrator.relaxation, b.integrator.relaxation);
+  EXPECT_EQ(a.rest.meanForceRatio, b.rest.meanForceRatio);
+  EXPECT_EQ(a.rest.maxForceRatio, b.rest.maxForceRatio);
+  EXPECT_EQ(a.rest.maxStep, b.rest.maxStep);
+  EXPECT_EQ(a.rest.checkEvery, b.rest.checkEvery);
   EXPECT_EQ(a.sedimentation.maxSteps, b.sedimentation.maxSteps);
-  EXPECT_EQ(a.sedimentation.checkEvery, b.sedimentation.checkEvery);
   EXPECT_EQ(a.sedimentation.recordEvery, b.sedimentation.recordEvery);
   EXPECT_EQ(a.compression.control, b.compression.control);
   EXPECT_EQ(a.compression.levels, b.compression.levels);
@@ -253,11 +254,12 @@ TEST(ScenarioConfigFile, EverySectionInInternalUnits) {
   EXPECT_EQ(c.integrator.gravity, 0.0);
   EXPECT_EQ(c.integrator.stiffnessSafety, 2.0);
 
-  EXPECT_EQ(c.sedimentation.meanForceRatio, 1e-5);
-  EXPECT_EQ(c.sedimentation.maxForceRatio, 1e-3);
-  EXPECT_DOUBLE_EQ(c.sedimentation.restStep, 1e-3);  // 1 pm in nm
+  EXPECT_EQ(c.integrator.relaxation, Relaxation::Fire);
+  EXPECT_EQ(c.rest.meanForceRatio, 1e-5);
+  EXPECT_EQ(c.rest.maxForceRatio, 1e-3);
+  EXPECT_DOUBLE_EQ(c.rest.maxStep, 1e-3);  // 1 pm in nm
+  EXPECT_EQ(c.rest.checkEvery, 10);
   EXPECT_EQ(c.sedimentation.maxSteps, 1000000);
-  EXPECT_EQ(c.sedimentation.checkEvery, 10);
   EXPECT_EQ(c.sedimentation.recordEvery, 500);
 
   EXPECT_EQ(c.compression.control, CompressionControl::Strain);
@@ -314,9 +316,9 @@ TEST(ScenarioConfigFile, EveryErrorWithPositionPathAndSuggestion) {
       "e.g. \"40 nm\")\n"
       "errors.yaml:19:23: integrator.near_step_fraction: must be in (0, 1], got \"1.5\" "
       "(expected a number, e.g. \"0.5\")\n"
-      "errors.yaml:21:21: sedimentation.mean_force_ratio: must be > 0, got \"0\" (expected a "
+      "errors.yaml:21:21: rest.mean_force_ratio: must be > 0, got \"0\" (expected a "
       "number, e.g. \"0.5\")\n"
-      "errors.yaml:22:16: sedimentation.check_every: must be an integer, got \"2.5\" (expected "
+      "errors.yaml:22:16: rest.check_every: must be an integer, got \"2.5\" (expected "
       "an integer, e.g. \"8\")\n"
       "errors.yaml:24:12: compression.control: unknown value \"stres\" (did you mean "
       "\"stress\"?) (expected one of stress, strain)\n"
@@ -416,10 +418,11 @@ TEST_F(ScenarioFile, MoreRangeErrors) {
            "platelets: {count: 2000000, area_um2: 0, thickness: 0}\n"                 // 2
            "box: {min_initial_gap: -1 nm, wall_friction: -0.5}\n"                     // 3
            "integrator: {gravity: -9.81 m/s^2, stiffness_safety: 0}\n"                // 4
-           "sedimentation: {max_steps: 0, record_every: 0, rest_step: 0 nm}\n"        // 5
+           "sedimentation: {max_steps: 0, record_every: 0}\n"                         // 5
            "compression: {servo_gain: 1.5, final_strain: 1, final_stress: -1 kPa}\n"  // 6
            "output: {log_interval: 0 s}\n"                                            // 7
-           "medium: {valence: 0}\n"));                                                // 8
+           "medium: {valence: 0}\n"                                                   // 8
+           "rest: {max_step: 0 nm}\n"));                                              // 9
   EXPECT_EQ(
       errors,
       "s.yaml:1:18: scenario.name: must be a non-empty name, got \"\" (expected a name, e.g. "
@@ -439,7 +442,7 @@ TEST_F(ScenarioFile, MoreRangeErrors) {
       "acceleration, e.g. \"9.81 m/s^2\")\n"
       "s.yaml:4:54: integrator.stiffness_safety: must be > 0, got \"0\" (expected a number, "
       "e.g. \"0.5\")\n"
-      "s.yaml:5:59: sedimentation.rest_step: must be > 0, got \"0 nm\" (expected a length, "
+      "s.yaml:9:18: rest.max_step: must be > 0, got \"0 nm\" (expected a length, "
       "e.g. \"40 nm\")\n"
       "s.yaml:5:28: sedimentation.max_steps: must be >= 1, got \"0\" (expected an integer, "
       "e.g. \"400000\")\n"
@@ -457,10 +460,12 @@ TEST_F(ScenarioFile, MoreRangeErrors) {
 
 TEST_F(ScenarioFile, FileThatIsNotAScenario) {
   EXPECT_FALSE(load("[1, 2]\n"));
-  EXPECT_EQ(errors,
-            "s.yaml:1:1: the file must be a map with keys scenario, platelets, box, medium, "
-            "interaction, integrator, sedimentation, compression, output, got a list (expected "
-            "a scenario file (docs/input-reference.md))\n");
+  EXPECT_EQ(
+      errors,
+      "s.yaml:1:1: the file must be a map with keys scenario, platelets, box, medium, "
+      "interaction, integrator, rest, sedimentation, compression, output, checkpoint, guards, "
+      "got a list (expected "
+      "a scenario file (docs/input-reference.md))\n");
   EXPECT_FALSE(load("platelets: {count: 5\n"));
   EXPECT_NE(errors.find("s.yaml:2:1: YAML syntax error"), std::string::npos) << errors;
   EXPECT_FALSE(load("platelets: 5\nbox: [1]\npltelets: {}\n"));
@@ -494,7 +499,7 @@ TEST(ScenarioDescription, DefaultsWithUnits) {
   EXPECT_EQ(d["integrator"]["time_step"].Scalar(), "auto");
   EXPECT_EQ(d["integrator"]["gravity"].Scalar(), "9.81 m/s^2");
   EXPECT_EQ(d["integrator"]["skin"].Scalar(), "20 nm");
-  EXPECT_EQ(d["sedimentation"]["rest_step"].Scalar(), "1e-04 nm");
+  EXPECT_EQ(d["rest"]["max_step"].Scalar(), "1 pm");
   EXPECT_EQ(d["sedimentation"]["max_steps"].Scalar(), "400000");
   EXPECT_EQ(d["compression"]["control"].Scalar(), "stress");
   EXPECT_EQ(d["compression"]["enabled"].Scalar(), "true");
@@ -561,11 +566,12 @@ TEST_F(ScenarioFile, DescriptionReadsBackBitwiseForAwkwardValues) {
   config.integrator.nearStepFraction = 1.0;
   config.integrator.gravity = 9.80665e-9;
   config.integrator.stiffnessSafety = 1.5;
-  config.sedimentation.meanForceRatio = 3e-7;
-  config.sedimentation.maxForceRatio = 1.0 / 3.0;
-  config.sedimentation.restStep = 1e-5;
+  config.integrator.relaxation = Relaxation::DensityScaling;
+  config.rest.meanForceRatio = 3e-7;
+  config.rest.maxForceRatio = 1.0 / 3.0;
+  config.rest.maxStep = 1e-5;
+  config.rest.checkEvery = 1;
   config.sedimentation.maxSteps = 1234567890123;
-  config.sedimentation.checkEvery = 1;
   config.sedimentation.recordEvery = 7;
   config.compression.control = CompressionControl::Strain;
   config.compression.levels = defaultCompressionLevels(1.0 / 3.0 * 1e-3, 7.0, 7);

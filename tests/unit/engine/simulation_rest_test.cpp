@@ -81,9 +81,9 @@ TEST(SimulationRest, TopWallLoadReachesTheFloorThroughAPlateletBesideASideWall) 
   Simulation sim(templates, c, params);
   // A load-controlled piston: 4000 steps of moving down by 0.05 nm whenever it presses with
   // less than 20 nN; then held still for 3000 steps.
-  for (int k = 0; k < 4000; ++k) sim.step(sim.stats().wallForce[5] < 2e4 ? -0.05 : 0.0);
+  for (int k = 0; k < 4000; ++k) sim.step(sim.stats().wallForce[Wall::Top] < 2e4 ? -0.05 : 0.0);
   for (int k = 0; k < 3000; ++k) sim.step();
-  const double top = sim.stats().wallForce[5], floor = sim.stats().wallForce[4];
+  const double top = sim.stats().wallForce[Wall::Top], floor = sim.stats().wallForce[Wall::Floor];
   EXPECT_GT(top, 2e4) << "the top wall must press the platelet [pN]";
   EXPECT_NEAR(floor, top, 1e-3 * top) << "the floor must carry the top wall's load";
   EXPECT_NEAR(std::abs(sim.configuration().normal(0).z()), 1.0, 1e-6) << "pressed flat";

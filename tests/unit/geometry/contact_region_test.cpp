@@ -58,6 +58,14 @@ TEST(ContactRegion, ParallelFacetsGiveTheSlabOverTheirOverlap) {
   EXPECT_NEAR(r.centroid.x(), 15.0, 1e-9);
   EXPECT_NEAR(r.centroid.y(), 10.0, 1e-9);
   EXPECT_NEAR(r.centroid.z(), 20 + 0.5 * gap, 1e-9);
+  // A box's covariance is diag(a^2, b^2, c^2) / 12.
+  const Vec3 side(70.9, 80.9, thickness);
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      const double expected = i == j ? side[i] * side[i] / 12.0 : 0.0;
+      EXPECT_NEAR(r.spread(i, j), expected, 1e-9 * side.squaredNorm()) << i << j;
+    }
+  }
 }
 
 TEST(ContactRegion, AnEdgeOnAFaceGivesTheWedgeAlongTheEdge) {
@@ -143,6 +151,7 @@ TEST(ContactRegion, AgreesWithGridQuadratureOfRandomOverlaps) {
     const double cell = spacing.prod();
     double volume = 0;
     Vec3 moment = Vec3::Zero();
+    Mat3 second = Mat3::Zero();
     for (int i = 0; i < cells; ++i)
       for (int j = 0; j < cells; ++j)
         for (int k = 0; k < cells; ++k) {
@@ -151,11 +160,16 @@ TEST(ContactRegion, AgreesWithGridQuadratureOfRandomOverlaps) {
               insideInflated(p.b, p.poseB, kInflation, x)) {
             volume += cell;
             moment += cell * x;
+            second += cell * x * x.transpose();
           }
         }
     ASSERT_GT(volume, 0) << "trial " << trial;
     EXPECT_NEAR(r.volume, volume, 0.02 * volume) << "trial " << trial;
     EXPECT_LT((r.centroid - moment / volume).norm(), 0.01 * std::cbrt(volume) + 2 * spacing.norm())
+        << "trial " << trial;
+    const Vec3 mean = moment / volume;
+    const Mat3 spread = second / volume - mean * mean.transpose();
+    EXPECT_LT((r.spread - spread).norm(), 0.05 * spread.norm() + 4 * spacing.squaredNorm())
         << "trial " << trial;
   }
 }

@@ -71,6 +71,27 @@ double referenceOverlapArea(const SmallPolygon& a, const SmallPolygon& b) {
   return sum;
 }
 
+TEST(PolygonClip, SpreadOfARectangleAndATriangleIsExact) {
+  // A rectangle a x b: covariance diag(a^2, b^2) / 12, for any vertex order.
+  SmallPolygon rect;
+  for (const Vec2& v : {Vec2(1, 2), Vec2(7, 2), Vec2(7, 6), Vec2(1, 6)}) rect.push(v);
+  const PolygonSpread r = polygonSpread(rect);
+  EXPECT_NEAR(r.area, 24.0, 1e-12);
+  EXPECT_NEAR(r.centroid.x(), 4.0, 1e-12);
+  EXPECT_NEAR(r.centroid.y(), 4.0, 1e-12);
+  EXPECT_NEAR(r.covariance(0, 0), 36.0 / 12.0, 1e-12);
+  EXPECT_NEAR(r.covariance(1, 1), 16.0 / 12.0, 1e-12);
+  EXPECT_NEAR(r.covariance(0, 1), 0.0, 1e-12);
+  // The right triangle (0,0), (a,0), (0,b): var x = a^2 / 18, cov = -a b / 36.
+  SmallPolygon tri;
+  for (const Vec2& v : {Vec2(0, 0), Vec2(0, 3), Vec2(6, 0)}) tri.push(v);  // clockwise
+  const PolygonSpread t = polygonSpread(tri);
+  EXPECT_NEAR(t.area, 9.0, 1e-12);
+  EXPECT_NEAR(t.covariance(0, 0), 36.0 / 18.0, 1e-12);
+  EXPECT_NEAR(t.covariance(1, 1), 9.0 / 18.0, 1e-12);
+  EXPECT_NEAR(t.covariance(0, 1), -18.0 / 36.0, 1e-12);
+}
+
 TEST(PolygonClip, RectanglesOverlapExactly) {
   const SmallPolygon i = intersectConvex(rectangle(0, 0, 4, 3), rectangle(1, -1, 6, 2));
   ASSERT_EQ(i.size, 4);

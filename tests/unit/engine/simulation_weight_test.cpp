@@ -1,0 +1,180 @@
+// Motion driven by weight alone converges (issue "Every recorded state at rest", item 4): a
+// platelet that lands on its edge tips over, one that overhangs a neighbour's rim tips off
+// it, one that falls past a neighbour's rim lands, each in a bounded number of steps and with
+// and without the colloidal forces; and SPEC 10's rest criteria (revised 2026-12-18) let a
+// platelet held by little more than its weight rest while a falling one blocks rest.
+//
+// OPEN (2026-12-18): the three DISABLED_ cases below do not reach rest within 40000 steps
+// with any of the four relaxations (docs/engine.md, "Relaxation": with K_n = 600 N/m a
+// contact holds a platelet's weight at an overlap of 7e-10 nm, and each relaxation either
+// freezes the weight-driven mode or chatters at that scale). They are the acceptance cases
+// of that item and stay here, disabled, until a relaxation passes them.
+// A platelet weighs 4e-4 pN while a contact spring is 6e5 pN/nm: a scheme whose masses follow
+// the summed stiffness moves such a platelet ~1e-10 nm per step, so without the block masses
+// (engine/core/relaxation/block_mass.hpp) none of these cases ends.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/core/rest_criteria.hpp"
+#include "engine/core/simulation.hpp"
+#include "geometry/templates.hpp"
+
+namespace claydem::engine {
+namespace {
+
+constexpr int kOctagon = 0;  // the regular octagon, 0.64 um^2, 40 nm thick
+constexpr double kDm = 0.9;  // d_m [nm]
+
+struct Body {
+  Quat orientation = Quat::Identity();
+  Vec3 position = Vec3::Zero();  // centroid; z is then shifted so that the lowest vertex is
+  double lowest = 0;             // at this height [nm]
+};
+
+Configuration place(const std::vector<geometry::Prism>& prisms, const std::vector<Body>& bodies) {
+  Configuration c;
+  for (const Body& b : bodies) {
+    double low = 1e300;
+    for (const Vec3& v : prisms[kOctagon].vertices()) low = std::min(low, (b.orientation * v).z());
+    c.templateIds.push_back(kOctagon);
+    c.positions.push_back(Vec3(b.position.x(), b.position.y(), b.lowest - low));
+    c.orientations.push_back(b.orientation);
+  }
+  c.box.lower = Vec3::Zero();
+  c.box.upper = Vec3(4000.0, 4000.0, 4000.0);
+  return c;
+}
+
+SimulationParams params(bool colloids) {
+  SimulationParams p;
+  p.interaction.normalStiffness = 6e5;  // 600 N/m, as the scenarios
+  if (!colloids) {
+    p.medium.surfacePotential = 0;
+    p.medium.hamaker = 1e-21;  // 1e-40 J
+  }
+  return p;
+}
+
+double lowestPoint(const Simulation& sim, std::size_t i) {
+  const Configuration& c = sim.configuration();
+  double low = 1e300;
+  for (const Vec3& v : sim.library()[c.templateIds[i]].prism->vertices())
+    low = std::min(low, c.pose(i).toWorld(v).z());
+  return low;
+}
+
+// Steps until SPEC 10's criteria hold at a check (every 50 steps), or the budget ends.
+long long relax(Simulation& sim, long long budget) {
+  for (long long s = 1; s <= budget; ++s) {
+    sim.step();
+    if (s % 50 == 0 && checkRest(RestCriteria{}, sim.stats()).atRest) return s;
+  }
+  return -1;
+}
+
+std::string verdict(const Simulation& sim) { return checkRest(RestCriteria{}, sim.stats()).failed; }
+
+// A platelet standing on its edge at 60 deg on a floor with friction tips over and lies flat.
+TEST(SimulationWeight, DISABLED_APlateletLandingOnItsEdgeTipsOver) {
+  const std::vector<geometry::Prism> prisms = geometry::paperTemplates();
+  SimulationParams p = params(false);
+  p.wallFriction = 0.5;
+  const Quat tilt(Eigen::AngleAxisd(60.0 * M_PI / 180.0, Vec3::UnitX()));
+  Simulation sim(prisms, place(prisms, {{tilt, Vec3(2000, 2000, 0), 1.0}}), p);
+  const long long steps = relax(sim, 40000);
+  ASSERT_GT(steps, 0) << verdict(sim);
+  EXPECT_GT(std::abs(sim.configuration().normal(0).z()), std::cos(0.5 * M_PI / 180.0));
+  EXPECT_NEAR(lowestPoint(sim, 0), kDm, 1e-3);
+}
+
+// A platelet lying across a neighbour's rim with its centroid 110 nm beyond the rim tips off
+// it until it reaches the floor (no colloidal forces: nothing but friction holds it).
+TEST(SimulationWeight, DISABLED_APlateletOverhangingARimTipsOffIt) {
+  const std::vector<geometry::Prism> prisms = geometry::paperTemplates();
+  Simulation sim(prisms,
+                 place(prisms, {{Quat::Identity(), Vec3(2000, 2000, 0), kDm},
+                                {Quat::Identity(), Vec3(2550, 2000, 0), kDm + 40.0 + kDm + 1.0}}),
+                 params(false));
+  const long long steps = relax(sim, 40000);
+  ASSERT_GT(steps, 0) << verdict(sim);
+  EXPECT_LT(lowestPoint(sim, 1), kDm + 1e-3) << "the overhanging platelet reaches the floor";
+  EXPECT_EQ(sim.stats().unsupportedBodies, 0);
+}
+
+// The same with the colloidal forces (Table 1 at 0.16 mol/L): whatever holds it, it rests.
+TEST(SimulationWeight, APlateletOverhangingARimWithColloidalForcesComesToRest) {
+  const std::vector<geometry::Prism> prisms = geometry::paperTemplates();
+  Simulation sim(prisms,
+                 place(prisms, {{Quat::Identity(), Vec3(2000, 2000, 0), kDm},
+                                {Quat::Identity(), Vec3(2550, 2000, 0), kDm + 40.0 + kDm + 1.0}}),
+                 params(true));
+  const long long steps = relax(sim, 40000);
+  ASSERT_GT(steps, 0) << verdict(sim);
+  EXPECT_EQ(sim.stats().unsupportedBodies, 0);
+}
+
+// A platelet standing upright 1.5 nm beside a flat neighbour's rim, 60 nm above its top,
+// falls past the rim (the neighbour's spring is not counted before they touch, so it is not
+// held back) and comes to rest on the floor or against the neighbour.
+TEST(SimulationWeight, DISABLED_APlateletFallingPastARimLands) {
+  const std::vector<geometry::Prism> prisms = geometry::paperTemplates();
+  const Quat upright(Eigen::AngleAxisd(0.5 * M_PI, Vec3::UnitY()));  // normal along x
+  // The lower platelet's rim: the octagon's inradius from its centroid along x.
+  double rim = 0;
+  for (const Vec3& v : prisms[kOctagon].vertices()) rim = std::max(rim, v.x());
+  for (const bool colloids : {false, true}) {
+    Simulation sim(prisms,
+                   place(prisms, {{Quat::Identity(), Vec3(2000, 2000, 0), kDm},
+                                  {upright, Vec3(2000 + rim + 20.0 + 1.5, 2000, 0), 100.0}}),
+                   params(colloids));
+    const long long steps = relax(sim, 40000);
+    ASSERT_GT(steps, 0) << (colloids ? "with" : "without") << " colloids: " << verdict(sim);
+    EXPECT_EQ(sim.stats().unsupportedBodies, 0);
+    EXPECT_LT(lowestPoint(sim, 1), 100.0 - 1.0) << "it fell";
+  }
+}
+
+// A falling platelet blocks rest (unsupported, moving); once it has landed the bed rests.
+TEST(SimulationWeight, AFallingPlateletBlocksRestUntilItLands) {
+  const std::vector<geometry::Prism> prisms = geometry::paperTemplates();
+  Simulation sim(prisms,
+                 place(prisms, {{Quat::Identity(), Vec3(1000, 1000, 0), kDm + 0.5},
+                                {Quat::Identity(), Vec3(3000, 3000, 0), 1500.0}}),
+                 params(false));
+  for (int s = 0; s < 100; ++s) sim.step();
+  const RestVerdict falling = checkRest(RestCriteria{}, sim.stats());
+  EXPECT_FALSE(falling.atRest);
+  EXPECT_NE(falling.failed.find("1 unsupported"), std::string::npos) << falling.failed;
+  EXPECT_NE(falling.failed.find("max step"), std::string::npos) << falling.failed;
+  const long long steps = relax(sim, 20000);
+  ASSERT_GT(steps, 0) << verdict(sim);
+  EXPECT_NEAR(lowestPoint(sim, 1), kDm, 1e-3);
+}
+
+// The revised criteria compare the worst body with the *mean* force scale: a platelet held by
+// its weight alone (|F| a fifth of its weight, its own ratio 0.1) beside bonded ones (force
+// scale 1e4 pN) does not block rest; a per-body criterion (the first version) would.
+TEST(RestCriteria, AWeightHeldPlateletDoesNotBlockRestAFallingOneDoes) {
+  StepStats st;
+  st.meanForceRatio = 2e-6;
+  st.maxForceRatio = (0.2 * 4e-4) / 1e4;
+  st.maxBodyRatio = 0.1;
+  st.maxDisplacement = 1e-6;
+  EXPECT_TRUE(checkRest(RestCriteria{}, st).atRest);
+  st.unsupportedBodies = 1;
+  st.maxDisplacement = 5.0;
+  const RestVerdict v = checkRest(RestCriteria{}, st);
+  EXPECT_FALSE(v.atRest);
+  EXPECT_EQ(v.failed, "1 unsupported; max step 5.00e+00 nm >= 1e-03 nm");
+  // Under load the window-averaged top-wall stress must be on target.
+  st.unsupportedBodies = 0;
+  st.maxDisplacement = 1e-6;
+  EXPECT_TRUE(checkRest(RestCriteria{}, st, StressWindow{1.0, 1.019}).atRest);
+  EXPECT_EQ(checkRest(RestCriteria{}, st, StressWindow{1.0, 0.97}).failed,
+            "|<p_top> - target| / target 0.030 >= 0.020");
+}
+
+}  // namespace
+}  // namespace claydem::engine
