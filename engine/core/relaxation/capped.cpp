@@ -1,5 +1,5 @@
-// The quasi-static relaxation before 2026-12-18 (`integrator.relaxation: capped`), kept for
-// the comparison of docs/engine.md ("Relaxation"). PFC's local damping with inertia scaling
+// The default quasi-static relaxation (`integrator.relaxation: capped`; docs/engine.md,
+// "Integrators", and the comparison under "Relaxation"). PFC's local damping with inertia scaling
 // per axis, m_a = max(m, s (k + w_a) dt^2), and a scalar rotational inertia
 // max(I_max, s (k + sum_a w_a) R_b^2 dt^2), where k sums the body's pair stiffnesses and w_a
 // its walls normal to axis a, both counting contacts about to form; momentum carried across

@@ -4,12 +4,13 @@
 // count gives the same bits); the FIRE relaxation also reads and updates one global state.
 //
 //  - integrateDynamic: true masses, no damping, leapfrog (validation, SPEC 10);
-//  - relaxBlock: the default quasi-static relaxation. Each body's mass is a 6x6 matrix, its
+//  - relaxBlock: each body's mass is a 6x6 matrix, its
 //    true inertia plus s dt^2 times the stiffness of what acts on it, mode by mode
-//    (block_mass.hpp), with PFC's local damping in the mass-normalised coordinates; with a
-//    FireState it is FIRE 2.0 instead of local damping;
+//    (block_mass.hpp), with QuickMin per body in the mass-normalised coordinates; with a
+//    FireState it is FIRE 2.0 instead;
 //  - relaxDensityScaling: PFC's density scaling, a scalar mass per body;
-//  - relaxCapped: the scheme before 2026-12-18 (per-axis masses, caps, contacts about to form).
+//  - relaxCapped: the default (per-axis masses, caps, contacts about to form).
+// docs/engine.md, "Relaxation", compares the four on the same inputs.
 #pragma once
 
 #include <vector>
@@ -54,7 +55,7 @@ void relaxCapped(const StepView& view, Configuration& config, BodyMotion& motion
                  BodyStepReport& report);
 void relaxDensityScaling(const StepView& view, Configuration& config, BodyMotion& motion,
                          BodyStepReport& report);
-// fire == nullptr: local damping; otherwise FIRE 2.0 with that state.
+// fire == nullptr: QuickMin per body; otherwise FIRE 2.0 with that state.
 void relaxBlock(const StepView& view, Configuration& config, BodyMotion& motion,
                 BodyStepReport& report, FireState* fire);
 
