@@ -220,11 +220,16 @@ inline void checkForces(const physics::PairForces& f, const Pose& pose1, const P
   const Vec3 angular =
       f.torque1 + f.torque2 + pose1.position.cross(f.force1) + pose2.position.cross(f.force2);
   const double lever = 1 + pose1.position.norm() + pose2.position.norm() + leverScale;
+  // The moments' round-off scales with the parts, which can nearly cancel in the total
+  // (a double layer and a van der Waals force of 1e13 pN each leaving 1e11 pN).
+  const double parts =
+      2 * (f.doubleLayer.force.norm() + f.vanDerWaals.force.norm() + f.mechanical.force.norm());
+  const double momentScale = std::max(scale, parts);
   std::ostringstream moment;
   moment.precision(17);
   moment << tag << "moment balance off by " << angular.norm() << " for force scale " << scale
-         << " and lever " << lever;
-  v.require(angular.norm() <= 1e-9 * scale * lever, moment.str());
+         << " (parts " << parts << ") and lever " << lever;
+  v.require(angular.norm() <= 1e-9 * momentScale * lever, moment.str());
 }
 
 inline std::string stiffnessMessage(const char* which, double stiffness, double distance,
