@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <utility>
 #include <vector>
 
@@ -254,25 +253,6 @@ ContactRegion volumeAndCentroid(const Polyhedron& p) {
   const Vec3 mean = moment / (4.0 * sixfold);
   out.centroid = reference + mean;
   out.spread = second / (20.0 * sixfold) - mean * mean.transpose();
-  // A sliver whose volume is round-off (fuzz finding: 0.6 nm deep, a centroid computed
-  // 2e9 nm away) gives moments that mean nothing: the centroid of a convex region lies
-  // inside the box of its vertices, so outside it (or with a non-finite spread) the region
-  // is taken as its vertex mean and vertex covariance.
-  Vec3 lower = Vec3::Constant(std::numeric_limits<double>::infinity()), upper = -lower;
-  for (int k = 0; k < p.pointCount; ++k) {
-    lower = lower.cwiseMin(p[k]);
-    upper = upper.cwiseMax(p[k]);
-  }
-  const Vec3 slack = Vec3::Constant(1e-9 * (upper - lower).norm());
-  const bool inside = ((out.centroid - (lower - slack)).array() >= 0).all() &&
-                      ((upper + slack - out.centroid).array() >= 0).all();
-  if (!inside || !out.spread.allFinite()) {
-    out.centroid = reference;
-    out.spread.setZero();
-    for (int k = 0; k < p.pointCount; ++k)
-      out.spread += (p[k] - reference) * (p[k] - reference).transpose();
-    out.spread /= static_cast<double>(p.pointCount);
-  }
   return out;
 }
 

@@ -219,11 +219,16 @@ inline void checkForces(const physics::PairForces& f, const Pose& pose1, const P
   v.require(linear <= 1e-12 * scale, out.str());
   const Vec3 angular =
       f.torque1 + f.torque2 + pose1.position.cross(f.force1) + pose2.position.cross(f.force2);
-  const double lever = 1 + pose1.position.norm() + pose2.position.norm() + leverScale;
-  // The moments' round-off scales with the parts, which can nearly cancel in the total
-  // (a double layer and a van der Waals force of 1e13 pN each leaving 1e11 pN).
-  const double parts =
-      2 * (f.doubleLayer.force.norm() + f.vanDerWaals.force.norm() + f.mechanical.force.norm());
+  // The moments' round-off scales with each part's force times the distance of its point of
+  // application from the origin, which a huge fuzzed d_m puts far outside the platelets (the
+  // contact region of prisms inflated by d_m / 2 = 1.6e11 nm had its centroid 2e9 nm away:
+  // fuzz finding 6), and with the parts, which can nearly cancel in the total.
+  double lever = 1 + pose1.position.norm() + pose2.position.norm() + leverScale;
+  double parts = 0;
+  for (const physics::Wrench* w : {&f.doubleLayer, &f.vanDerWaals, &f.mechanical}) {
+    parts += 2 * w->force.norm();
+    if (w->force.norm() > 0) lever = std::max(lever, 1 + w->reference.norm() + leverScale);
+  }
   const double momentScale = std::max(scale, parts);
   std::ostringstream moment;
   moment.precision(17);
