@@ -224,7 +224,7 @@ Clip clipByHalfSpace(const HalfSpace& hs, Scratch& s) {
 // Volume, centroid and covariance from tetrahedra between a reference point and a fan of
 // every face. A tetrahedron (0, a, b, c) of volume V has int x dV = V (a + b + c) / 4 and
 // int x x^T dV = V / 20 [a a^T + b b^T + c c^T + (a + b + c)(a + b + c)^T].
-ContactRegion volumeAndCentroid(const Polyhedron& p) {
+ContactRegion volumeAndCentroid(const Polyhedron& p, bool withSpread) {
   ContactRegion out;
   if (p.pointCount == 0) return out;
   Vec3 reference = Vec3::Zero();
@@ -242,9 +242,11 @@ ContactRegion volumeAndCentroid(const Polyhedron& p) {
       const double v6 = a.dot(b.cross(c));
       sixfold += v6;
       moment += v6 * (a + b + c);  // tetrahedron centroid (r + a + b + c) / 4, relative to r
-      const Vec3 s = a + b + c;
-      second +=
-          v6 * (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
+      if (withSpread) {
+        const Vec3 s = a + b + c;
+        second +=
+            v6 * (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
+      }
     }
   }
   if (!(sixfold > 0) || !std::isfinite(sixfold)) return out;
@@ -252,14 +254,14 @@ ContactRegion volumeAndCentroid(const Polyhedron& p) {
   out.volume = sixfold / 6.0;
   const Vec3 mean = moment / (4.0 * sixfold);
   out.centroid = reference + mean;
-  out.spread = second / (20.0 * sixfold) - mean * mean.transpose();
+  if (withSpread) out.spread = second / (20.0 * sixfold) - mean * mean.transpose();
   return out;
 }
 
 }  // namespace
 
 ContactRegion contactRegion(const Prism& a, const Pose& poseA, const Prism& b, const Pose& poseB,
-                            double inflation) {
+                            double inflation, bool withSpread) {
   thread_local Scratch s;
   const double by = std::max(inflation, 0.0);
   // Work in a's body frame, where its inflated prism is axis-aligned.
@@ -271,7 +273,7 @@ ContactRegion contactRegion(const Prism& a, const Pose& poseA, const Prism& b, c
   for (const HalfSpace& hs : s.halfSpaces) {
     if (clipByHalfSpace(hs, s) == Clip::Empty) return ContactRegion{};
   }
-  ContactRegion region = volumeAndCentroid(s.current);
+  ContactRegion region = volumeAndCentroid(s.current, withSpread);
   if (region.valid) {
     region.centroid = poseA.toWorld(region.centroid);
     region.spread = ra * region.spread * ra.transpose();

@@ -30,9 +30,10 @@ struct ContactRegion {
 
 // Each prism is inflated by `inflation` [nm] (>= 0): its facets move out by it and its
 // polygon's edges move out by it (sharp corners, not the rounded Minkowski sum: the region
-// is for the contact point only, the overlap u_n comes from the exact distance). Allocation
-// free after the first call on a thread.
+// is for the contact point only, the overlap u_n comes from the exact distance). The spread is
+// computed only `withSpread` (zero otherwise): the block relaxations need it, the force does
+// not. Allocation free after the first call on a thread.
 ContactRegion contactRegion(const Prism& a, const Pose& poseA, const Prism& b, const Pose& poseB,
-                            double inflation);
+                            double inflation, bool withSpread = false);
 
 }  // namespace claydem::geometry

@@ -104,7 +104,7 @@ struct PairCore {
 
 PairCore evaluateCore(const PlacedPrism& platelet1, const PlacedPrism& platelet2,
                       const geometry::ClosestPoints& closest, const Medium& medium,
-                      const InteractionParams& params) {
+                      const InteractionParams& params, bool withPatch) {
   const geometry::Prism& prism1 = *platelet1.prism;
   const geometry::Prism& prism2 = *platelet2.prism;
   const Vec3& c1 = platelet1.pose.position;
@@ -121,7 +121,7 @@ PairCore evaluateCore(const PlacedPrism& platelet1, const PlacedPrism& platelet2
   out.mechanical = zeroWrench(frame.origin);
   core.colloidNormal = closest.normal;
   core.colloidPoint = 0.5 * (closest.pointOn1 + closest.pointOn2);
-  if (!frame.overlap.empty()) {
+  if (withPatch && !frame.overlap.empty()) {
     const geometry::PolygonSpread m = geometry::polygonSpread(frame.overlap);
     core.colloidPoint = frame.toWorld(m.centroid.x(), m.centroid.y());
     core.colloidNormal = frame.z;
@@ -205,7 +205,7 @@ PairCore evaluateCore(const PlacedPrism& platelet1, const PlacedPrism& platelet2
       // from step to step (docs/physics.md, "Contact point"). For parallel facets it is the
       // centroid of I on the mid-plane (SPEC 8).
       const geometry::ContactRegion region = geometry::contactRegion(
-          prism1, platelet1.pose, prism2, platelet2.pose, 0.5 * params.mechanicalGap);
+          prism1, platelet1.pose, prism2, platelet2.pose, 0.5 * params.mechanicalGap, withPatch);
       if (region.valid) {
         core.contactPoint = region.centroid;
         core.contactSpread = region.spread;
@@ -235,7 +235,7 @@ void sumTotals(PairForces& out, const Vec3& c1, const Vec3& c2) {
 PairForces evaluatePairStatic(const PlacedPrism& platelet1, const PlacedPrism& platelet2,
                               const geometry::ClosestPoints& closest, const Medium& medium,
                               const InteractionParams& params) {
-  PairCore core = evaluateCore(platelet1, platelet2, closest, medium, params);
+  PairCore core = evaluateCore(platelet1, platelet2, closest, medium, params, false);
   PairForces& out = core.forces;
   if (core.overlap > 0) {
     const ContactParams contact = pairContactParams(params, *platelet1.prism, *platelet2.prism);
@@ -250,10 +250,10 @@ PairForces evaluatePairStatic(const PlacedPrism& platelet1, const PlacedPrism& p
 PairStepForces evaluatePairStep(const PlacedPrism& platelet1, const PlacedPrism& platelet2,
                                 const geometry::ClosestPoints& closest, const Medium& medium,
                                 const InteractionParams& params, const ContactParams& contact,
-                                const PairMotion& motion, ContactHistory& history) {
+                                const PairMotion& motion, ContactHistory& history, bool withPatch) {
   const Vec3& c1 = platelet1.pose.position;
   const Vec3& c2 = platelet2.pose.position;
-  PairCore core = evaluateCore(platelet1, platelet2, closest, medium, params);
+  PairCore core = evaluateCore(platelet1, platelet2, closest, medium, params, withPatch);
   PairStepForces out;
   static_cast<PairForces&>(out) = core.forces;
 
@@ -284,6 +284,7 @@ PairStepForces evaluatePairStep(const PlacedPrism& platelet1, const PlacedPrism&
                   (out.contact ? contact.normalStiffness : 0.0);
   out.interacting = out.contact || fDl > 0 || fVdw > 0;
 
+  if (!withPatch) return out;
   StiffnessPatch& patch = out.patch;
   patch.normal = out.stiffness;
   if (out.contact) {

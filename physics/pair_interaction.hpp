@@ -105,10 +105,12 @@ PairForces evaluatePairStatic(const PlacedPrism& platelet1, const PlacedPrism& p
 
 // One step: the DLVO parts as in evaluatePairStatic and the full rolling-resistance law with
 // the pair's history (created on first touch, cleared on separation). `contact` comes from
-// pairContactParams (computed once per template pair by the caller).
+// pairContactParams (computed once per template pair by the caller). The stiffness patch is
+// filled only `withPatch` (the block relaxations; it costs the regions' second moments).
 PairStepForces evaluatePairStep(const PlacedPrism& platelet1, const PlacedPrism& platelet2,
                                 const geometry::ClosestPoints& closest, const Medium& medium,
                                 const InteractionParams& params, const ContactParams& contact,
-                                const PairMotion& motion, ContactHistory& history);
+                                const PairMotion& motion, ContactHistory& history,
+                                bool withPatch = false);
 
 }  // namespace claydem::physics

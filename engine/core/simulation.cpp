@@ -144,6 +144,10 @@ void Simulation::rebuildPairs() {
 void Simulation::computePairs() {
   const physics::InteractionParams& ip = params_.interaction;
   const std::vector<double>& travel = motion_.travel;
+  // Only the block relaxations read the stiffness patches.
+  const Relaxation relaxation = params_.integrator.relaxation;
+  const bool withPatch = params_.integrator.mode == IntegratorMode::QuasiStatic &&
+                         (relaxation == Relaxation::Block || relaxation == Relaxation::Fire);
   const long long count = static_cast<long long>(pairs_.size());
   std::vector<unsigned char> failed(pairs_.size(), 0);
 #pragma omp parallel for schedule(dynamic, 32)
@@ -188,8 +192,9 @@ void Simulation::computePairs() {
     motion.rotation2 = motion_.lastRotation[j];
     const physics::ContactParams& contact =
         library_.pairContact(config_.templateIds[i], config_.templateIds[j]);
-    const physics::PairStepForces f = physics::evaluatePairStep(
-        {t1.prism, pose1}, {t2.prism, pose2}, closest, medium_, ip, contact, motion, rec.history);
+    const physics::PairStepForces f =
+        physics::evaluatePairStep({t1.prism, pose1}, {t2.prism, pose2}, closest, medium_, ip,
+                                  contact, motion, rec.history, withPatch);
     out.evaluated = true;
     out.interacting = f.interacting;
     out.contact = f.contact;

@@ -65,6 +65,13 @@ double lowestPoint(const Simulation& sim, std::size_t i) {
   return low;
 }
 
+// A platelet flat on the floor and one lying 1 nm above it with its centroid 110 nm beyond
+// the lower one's rim.
+Configuration overhanging(const std::vector<geometry::Prism>& prisms) {
+  return place(prisms, {{Quat::Identity(), Vec3(2000, 2000, 0), kDm},
+                        {Quat::Identity(), Vec3(2550, 2000, 0), kDm + 40.0 + kDm + 1.0}});
+}
+
 // Steps until SPEC 10's criteria hold at a check (every 50 steps), or the budget ends.
 long long relax(Simulation& sim, long long budget) {
   for (long long s = 1; s <= budget; ++s) {
@@ -93,10 +100,7 @@ TEST(SimulationWeight, DISABLED_APlateletLandingOnItsEdgeTipsOver) {
 // it until it reaches the floor (no colloidal forces: nothing but friction holds it).
 TEST(SimulationWeight, DISABLED_APlateletOverhangingARimTipsOffIt) {
   const std::vector<geometry::Prism> prisms = geometry::paperTemplates();
-  Simulation sim(prisms,
-                 place(prisms, {{Quat::Identity(), Vec3(2000, 2000, 0), kDm},
-                                {Quat::Identity(), Vec3(2550, 2000, 0), kDm + 40.0 + kDm + 1.0}}),
-                 params(false));
+  Simulation sim(prisms, overhanging(prisms), params(false));
   const long long steps = relax(sim, 40000);
   ASSERT_GT(steps, 0) << verdict(sim);
   EXPECT_LT(lowestPoint(sim, 1), kDm + 1e-3) << "the overhanging platelet reaches the floor";
@@ -106,10 +110,7 @@ TEST(SimulationWeight, DISABLED_APlateletOverhangingARimTipsOffIt) {
 // The same with the colloidal forces (Table 1 at 0.16 mol/L): whatever holds it, it rests.
 TEST(SimulationWeight, APlateletOverhangingARimWithColloidalForcesComesToRest) {
   const std::vector<geometry::Prism> prisms = geometry::paperTemplates();
-  Simulation sim(prisms,
-                 place(prisms, {{Quat::Identity(), Vec3(2000, 2000, 0), kDm},
-                                {Quat::Identity(), Vec3(2550, 2000, 0), kDm + 40.0 + kDm + 1.0}}),
-                 params(true));
+  Simulation sim(prisms, overhanging(prisms), params(true));
   const long long steps = relax(sim, 40000);
   ASSERT_GT(steps, 0) << verdict(sim);
   EXPECT_EQ(sim.stats().unsupportedBodies, 0);

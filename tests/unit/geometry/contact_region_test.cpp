@@ -51,7 +51,7 @@ TEST(ContactRegion, ParallelFacetsGiveTheSlabOverTheirOverlap) {
   const double gap = 0.5;
   const Pose lower{};
   const Pose upper{Vec3(30, 20, 40 + gap), Quat::Identity()};
-  const ContactRegion r = contactRegion(square, upper, square, lower, kInflation);
+  const ContactRegion r = contactRegion(square, upper, square, lower, kInflation, true);
   ASSERT_TRUE(r.valid);
   const double thickness = 2 * kInflation - gap;
   EXPECT_NEAR(r.volume, 70.9 * 80.9 * thickness, 1e-9 * r.volume);
@@ -137,7 +137,7 @@ TEST(ContactRegion, AgreesWithGridQuadratureOfRandomOverlaps) {
   std::mt19937_64 rng(5);
   for (int trial = 0; trial < 4; ++trial) {
     const RandomPair p = randomOverlappingPair(rng);
-    const ContactRegion r = contactRegion(p.a, p.poseA, p.b, p.poseB, kInflation);
+    const ContactRegion r = contactRegion(p.a, p.poseA, p.b, p.poseB, kInflation, true);
     Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
     for (const Vec3& v : p.a.vertices()) {
       const Vec3 x = p.poseA.toWorld(v);
