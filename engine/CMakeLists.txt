@@ -21,9 +21,11 @@ add_library(claydem_engine
   core/relaxation/block.cpp
   core/relaxation/block_mass.cpp
   core/relaxation/approach_limiter.cpp
+  core/relaxation/body_approach.cpp
   core/guards.cpp
   protocol/run_protocol.cpp
   protocol/run_recorder.cpp
+  protocol/top_wall_servo.cpp
   pair_sweep.cpp
   checkpoint/byte_stream.cpp
   checkpoint/checksum.cpp

@@ -295,19 +295,28 @@ PairStepForces evaluatePairStep(const PlacedPrism& platelet1, const PlacedPrism&
     patch.point = 0.5 * (closest.pointOn1 + closest.pointOn2);
     patch.direction = core.contactNormal;
     patch.spread = core.contactSpread;
-    patch.shear = mechanical.sliding ? 0.0 : contact.shearStiffness;
+    // A slipping shear spring unloads with its full stiffness the moment the slip reverses:
+    // counted as free while it slipped, the mode stepped across the whole Coulomb range and
+    // back every step (a platelet lying on a floor with friction: x +-0.09 nm, the friction
+    // +-mu N, for ever). So the spring is always here, with the slip direction that lets the
+    // block mass drop it while the load keeps the slip going.
+    patch.shearPoint = core.contactPoint;  // where the shear increment is measured
+    patch.shear = contact.shearStiffness;
+    if (mechanical.sliding && history.shearForce.squaredNorm() > 0)
+      patch.slip = -history.shearForce.normalized();
     patch.rolling = mechanical.rolling ? 0.0 : contact.rollingStiffness;
   } else {
     patch.point = core.colloidPoint;
     patch.direction = core.colloidNormal;
     patch.spread = core.colloidSpread;
+    patch.shearPoint = patch.point;
   }
   // Geometric stiffness: a force F pulled round a corner or an edge turns as the bodies
   // slide past each other, by about the slide over the separation, so the tangential
   // stiffness is at least F / d (measured: a platelet sliding across the edge of a 0.16 nm
   // contact carrying 1e5 pN flipped its normal by 40 deg per step, an instability the
   // shear spring alone, absent once friction slips, did not cover).
-  patch.shear += out.force1.norm() / std::max(closest.distance, 0.5 * params.mechanicalGap);
+  patch.geometric = out.force1.norm() / std::max(closest.distance, 0.5 * params.mechanicalGap);
   return out;
 }
 

@@ -23,8 +23,23 @@ struct StiffnessPatch {
   Vec3 direction = Vec3::UnitZ();  // unit normal n (from body 2 towards body 1)
   Mat3 spread = Mat3::Zero();      // covariance of the region about `point` [nm^2]
   double normal = 0;               // k_n, normal stiffness [pN/nm]
-  double shear = 0;                // k_s of a sticking contact, else 0 [pN/nm]
-  double rolling = 0;              // k_r of a contact below its rolling cap, else 0 [pN nm/rad]
+  // Where the shear spring acts: the point whose increment loads it (a contact's force point,
+  // the region's centroid or the wall's penetration centroid), not where the overlap is
+  // measured. A shear spring placed at the deepest vertex of a platelet lying flat on a
+  // floor left the spin about that corner free while the friction, applied at the face's
+  // centre, drove it: the platelet spun at the step cap for ever (2026-12-18).
+  Vec3 shearPoint = Vec3::Zero();  // [nm]
+  double shear = 0;                // k_s of a contact's shear spring [pN/nm]
+  // While the shear spring is at its Coulomb cap: the unit direction in which body 1 slides
+  // relative to body 2 (against the friction on body 1); zero while it sticks. The spring's
+  // tangent stiffness is then one-sided, as in elasto-plasticity: none while the load keeps
+  // the slip going, k_s once the slip would reverse (the spring unloads elastically). The
+  // block mass chooses from the body's load (block_mass.hpp).
+  Vec3 slip = Vec3::Zero();
+  double rolling = 0;  // k_r of a contact below its rolling cap, else 0 [pN nm/rad]
+  // Geometric stiffness |F| / d across the normal at `point`, whatever the friction does: a
+  // force pulled round a corner or an edge turns as the bodies slide past each other [pN/nm].
+  double geometric = 0;
 };
 
 }  // namespace claydem::physics

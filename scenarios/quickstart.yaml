@@ -25,4 +25,8 @@ sedimentation:
 compression:
   control: stress
   levels: {from: 1 kPa, to: 1 MPa, per_decade: 4}
-  max_steps_per_level: 12000
+  # A level ends as soon as it is at rest (SPEC 10); this is the safety net. On 2026-12-18
+  # the 562 kPa and 1 MPa levels came to rest after 28600 and 39300 steps; below ~100 kPa the
+  # gel still yields under the top wall's few contacts when the budget ends (docs/engine.md,
+  # "Relaxation"), and those levels say so.
+  max_steps_per_level: 40000

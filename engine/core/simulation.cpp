@@ -293,8 +293,16 @@ void Simulation::gatherLoads() {
       inContact = inContact || walls.touching;
       for (const Wall w : kWalls) {
         const physics::WallContactForce& out = wallOut_[i][w];
-        if (out.contact || out.gap < 2.0 * reachStep)
-          wallStiffness[wallAxis(w)] += wp.normalStiffness;
+        if (!(out.contact || out.gap < 2.0 * reachStep)) continue;
+        // The normal spring along the wall's axis; with friction the shear spring along the
+        // two axes in the wall's plane. Without it a platelet on a floor with friction kept its
+        // true mass along the floor, under a 300 N/m shear spring (omega dt ~ 1e5), and slid
+        // back and forth by the free step every step, the friction flipping sign (2026-12-18).
+        const int axis = wallAxis(w);
+        wallStiffness[axis] += wp.normalStiffness;
+        if (wp.friction > 0)
+          for (int a = 0; a < 3; ++a)
+            if (a != axis) wallStiffness[a] += wp.shearStiffness;
       }
     }
 

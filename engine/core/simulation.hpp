@@ -8,7 +8,7 @@
 //   2. loads      per body, in a fixed order: its pairs (CSR lists sorted by pair index), its
 //                 wall contacts (walls.hpp), gravity -> BodyLoads (body_state.hpp);
 //   3. motion     one integrator (relaxation/relaxation.hpp): dynamic, or one of the
-//                 quasi-static relaxations (block by default);
+//                 quasi-static relaxations (capped by default);
 //   4. statistics StepStats reduced in body order (step_stats.hpp), the top wall's move and
 //                 the rebuild trigger.
 //

@@ -78,7 +78,10 @@ void writePatch(checkpoint::ByteWriter& out, const physics::StiffnessPatch& p) {
   out.vec3(p.direction);
   writeMat3(out, p.spread);
   out.f64(p.normal);
+  out.vec3(p.shearPoint);
   out.f64(p.shear);
+  out.vec3(p.slip);
+  out.f64(p.geometric);
   out.f64(p.rolling);
 }
 
@@ -88,7 +91,10 @@ physics::StiffnessPatch readPatch(checkpoint::ByteReader& in) {
   p.direction = in.vec3();
   p.spread = readMat3(in);
   p.normal = in.f64();
+  p.shearPoint = in.vec3();
   p.shear = in.f64();
+  p.slip = in.vec3();
+  p.geometric = in.f64();
   p.rolling = in.f64();
   return p;
 }

@@ -26,6 +26,7 @@
 #include "engine/output/state_files.hpp"
 #include "engine/protocol/generation.hpp"
 #include "engine/protocol/run_recorder.hpp"
+#include "engine/protocol/top_wall_servo.hpp"
 #include "geometry/templates.hpp"
 #include "physics/units.hpp"
 
@@ -654,25 +655,13 @@ void Run::compressionStress() {
   const RestCriteria criteria = restCriteria(config_);
   const int checkEvery = config_.rest.checkEvery;
   const double dm = config_.interaction.mechanicalGap;
-  const double wallCap = config_.integrator.nearStepFraction * dm;
   const double area = sim_->box().crossSection();
+  const TopWallServo servo{cc.servoGain, area, dm, config_.integrator.nearStepFraction * dm,
+                           config_.integrator.freeStep};
   auto wallStep = [&](double target) {
     const StepStats& st = sim_->stats();
-    const double pTop = st.wallForce[Wall::Top] / area;
-    if (st.topWallStiffness <= 0) {
-      // Not touching yet: approach by half the remaining gap per step, at least 0.01 d_m
-      // (so the approach ends), at most free_step. The first contact then overlaps by
-      // < 0.01 d_m: a stiff contact (600 N/m) that took a full capped step into the bed
-      // started the first level at ~40 times its 1 kPa target.
-      return -std::clamp(0.5 * st.topWallClearance, 0.01 * dm, config_.integrator.freeStep);
-    }
-    // Servo (docs/engine.md, as PFC's wall servo): the step that would correct
-    // servo_gain of the stress error if the top-wall contacts alone deformed,
-    // gain (target - p) A / k_top [MPa nm^2 / (pN/nm) = nm], capped at the in-contact step.
-    // k_top counts only the wall's own contacts, stiffer than the bed below them in series,
-    // so the step under-corrects and the servo cannot overshoot.
-    const double step = cc.servoGain * (target - pTop) * area / st.topWallStiffness;
-    return -std::clamp(step, -wallCap, wallCap);
+    return topWallStep(servo, target, st.wallForce[Wall::Top] / area, st.topWallStiffness,
+                       st.topWallClearance);
   };
   const Clock::time_point sessionStart = Clock::now();
   const long long firstStep = state_.compSteps;
@@ -742,8 +731,7 @@ void Run::compressionStress() {
        << ", \"e\": " << jsonNumber(r.voidRatio) << ", \"CN\": " << jsonNumber(r.coordination.cn)
        << ", \"IF\": " << jsonNumber(r.fabricIndex)
        << ", \"converged\": " << (converged ? "true" : "false")
-       << ", \"steps\": " << state_.levelSteps
-       << ", \"failed\": \"" << r.restFailed << "\"}";
+       << ", \"steps\": " << state_.levelSteps << ", \"failed\": \"" << r.restFailed << "\"}";
     state_.levelJson.push_back(js.str());
     ++state_.level;
     state_.levelSteps = 0;

@@ -30,6 +30,7 @@
 
 #include "engine/core/simulation.hpp"
 #include "engine/output/state_files.hpp"
+#include "engine/protocol/generation.hpp"
 #include "geometry/templates.hpp"
 #include "physics/medium.hpp"
 
@@ -156,6 +157,26 @@ BENCHMARK(BM_EngineStep)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(1.0);
+
+// Generation of the initial cloud (engine/protocol/generation.hpp; paper 2.5): random
+// sequential insertion of N platelets at e = 21 with the default 20 nm minimum gap. It was a
+// timed unit test (< 5 s for 2000) until a loaded CI machine ran it in 6.4 s under ASan;
+// speed targets live here (~0.05 s for 2000 in Release, 2026-12-17).
+void BM_Generate(benchmark::State& state) {
+  const std::vector<geometry::Prism> templates = geometry::paperTemplates();
+  engine::GenerationParams params;
+  params.count = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    Result<engine::Configuration> config = engine::generateAssembly(templates, params);
+    if (!config.ok()) {
+      state.SkipWithError(config.error().c_str());
+      return;
+    }
+    benchmark::DoNotOptimize(config.value().positions.data());
+  }
+  state.SetLabel(std::to_string(params.count) + " platelets");
+}
+BENCHMARK(BM_Generate)->Arg(500)->Arg(2000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace claydem

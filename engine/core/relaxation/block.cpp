@@ -29,8 +29,8 @@
 #include <cmath>
 #include <vector>
 
-#include "engine/core/relaxation/approach_limiter.hpp"
 #include "engine/core/relaxation/block_mass.hpp"
+#include "engine/core/relaxation/body_approach.hpp"
 #include "engine/core/relaxation/motion_common.hpp"
 #include "engine/core/relaxation/relaxation.hpp"
 
@@ -51,10 +51,11 @@ constexpr double kFireMinScale = 0.02;  // dt_min / dt
 // The body's stiffness from its pairs, in increasing pair index.
 Mat6 bodyStiffness(const StepView& view, std::size_t i, const Vec3& centroid) {
   Mat6 k = Mat6::Zero();
+  const Vec3& load = view.loads.force[i];
   for (int e = view.bodyPairStart[i]; e < view.bodyPairStart[i + 1]; ++e) {
-    const PairResult& r =
-        view.pairOut[static_cast<std::size_t>(view.bodyPairs[static_cast<std::size_t>(e)] >> 1)];
-    if (r.evaluated) addStiffnessPatch(k, r.patch, centroid);
+    const int entry = view.bodyPairs[static_cast<std::size_t>(e)];
+    const PairResult& r = view.pairOut[static_cast<std::size_t>(entry >> 1)];
+    if (r.evaluated) addStiffnessPatch(k, r.patch, centroid, load, (entry & 1) ? -1.0 : 1.0);
   }
   return k;
 }
@@ -83,7 +84,9 @@ void relaxBlock(const StepView& view, Configuration& config, BodyMotion& motion,
       const physics::WallContactParams& wp = view.wallContact[static_cast<std::size_t>(templateId)];
       for (const Wall w : kWalls) {
         const physics::WallContactForce& f = view.wallOut[i][w];
-        if (f.contact) addStiffnessPatch(k, wallPatch(f, wallPlane(view.box, w).normal, wp), c);
+        if (f.contact)
+          addStiffnessPatch(k, wallPatch(f, wallPlane(view.box, w).normal, wp), c,
+                            view.loads.force[i]);
       }
     }
     // The floor: no mode lighter than soft_mode_floor times the mean stiffness.
@@ -173,7 +176,6 @@ void relaxBlock(const StepView& view, Configuration& config, BodyMotion& motion,
     const std::size_t i = static_cast<std::size_t>(ii);
     const int templateId = config.templateIds[i];
     const PlateletTemplate& tmpl = view.library[templateId];
-    const Vec3 c = config.positions[i];
     const Eigen::LLT<Mat6> llt(motion.blockMass[i]);
     Vec6 ui = u[i];
     Vec6 back = Vec6::Zero();
@@ -207,49 +209,7 @@ void relaxBlock(const StepView& view, Configuration& config, BodyMotion& motion,
     motion::capStep(cap, h, tmpl.boundingRadius, v, omega);
 
     // Approach limiter: walls within reach and the evaluated pairs.
-    thread_local std::vector<Vec3> world;
-    thread_local std::vector<ApproachPlane> planes;
-    planes.clear();
-    const double load =
-        std::max(view.loads.force[i].norm(), view.loads.torque[i].norm() / tmpl.boundingRadius);
-    if (view.params.walls) {
-      const double wallK = view.wallContact[static_cast<std::size_t>(templateId)].normalStiffness;
-      for (const Wall wall : kWalls) {
-        const physics::WallPlane plane = wallPlane(view.box, wall);
-        if (plane.distance(c) - tmpl.boundingRadius > dm + ic.freeStep) continue;
-        ApproachPlane a;
-        a.normal = plane.normal;
-        a.point = plane.normal * plane.offset;
-        a.share = wall == Wall::Top ? 0.5 : 1.0;
-        a.landing = load / wallK;
-        planes.push_back(a);
-      }
-    }
-    for (int e = view.bodyPairStart[i]; e < view.bodyPairStart[i + 1]; ++e) {
-      const int entry = view.bodyPairs[static_cast<std::size_t>(e)];
-      const std::size_t k = static_cast<std::size_t>(entry >> 1);
-      const PairResult& r = view.pairOut[k];
-      if (!r.evaluated) continue;
-      const PairRecord& rec = view.pairs[k];
-      const double pairK = view.library
-                               .pairContact(config.templateIds[static_cast<std::size_t>(rec.body1)],
-                                            config.templateIds[static_cast<std::size_t>(rec.body2)])
-                               .normalStiffness;
-      ApproachPlane a;
-      const bool second = (entry & 1) != 0;
-      a.normal = second ? Vec3(-r.normal) : r.normal;
-      a.point = second ? r.pointOn1 : r.pointOn2;
-      a.share = 0.5;
-      a.landing = load / pairK;
-      planes.push_back(a);
-    }
-    if (!planes.empty()) {
-      const Mat3 rot = config.orientations[i].toRotationMatrix();
-      const std::vector<Vec3>& body = tmpl.prism->vertices();
-      world.resize(body.size());
-      for (std::size_t k = 0; k < body.size(); ++k) world[k] = c + rot * body[k];
-      limitApproach(planes, world, c, dm, h, v, omega);
-    }
+    limitBodyApproach(view, config, i, h, v, omega);
 
     motion.velocity[i] = v;
     motion.angularVelocity[i] = omega;

@@ -19,7 +19,8 @@ void addSpring(Mat6& K, double k, const Vec3& d, const Vec3& r) {
 
 }  // namespace
 
-void addStiffnessPatch(Mat6& K, const physics::StiffnessPatch& p, const Vec3& centroid) {
+void addStiffnessPatch(Mat6& K, const physics::StiffnessPatch& p, const Vec3& centroid,
+                       const Vec3& load, double side) {
   const Vec3 r = p.point - centroid;
   const Vec3& n = p.direction;
   if (p.normal > 0) {
@@ -31,13 +32,20 @@ void addStiffnessPatch(Mat6& K, const physics::StiffnessPatch& p, const Vec3& ce
     const Mat3 nx = crossMatrix(n);
     K.bottomRightCorner<3, 3>().noalias() += 3.0 * p.normal * nx * p.spread * nx.transpose();
   }
-  if (p.shear > 0 || p.rolling > 0) {
+  if (p.shear > 0 || p.rolling > 0 || p.geometric > 0) {
     // Two tangents of n.
     const Vec3 t1 = n.unitOrthogonal();
     const Vec3 t2 = n.cross(t1);
-    if (p.shear > 0) {
-      addSpring(K, p.shear, t1, r);
-      addSpring(K, p.shear, t2, r);
+    if (p.geometric > 0) {
+      addSpring(K, p.geometric, t1, r);
+      addSpring(K, p.geometric, t2, r);
+    }
+    // A slipping spring the body's load keeps slipping has no tangent stiffness.
+    const bool slipping = side * p.slip.dot(load) > 0;
+    if (p.shear > 0 && !slipping) {
+      const Vec3 rs = p.shearPoint - centroid;
+      addSpring(K, p.shear, t1, rs);
+      addSpring(K, p.shear, t2, rs);
     }
     if (p.rolling > 0) {
       K.bottomRightCorner<3, 3>().noalias() +=
@@ -53,7 +61,10 @@ physics::StiffnessPatch wallPatch(const physics::WallContactForce& contact, cons
   p.direction = normal;
   p.spread = contact.spread;
   p.normal = params.normalStiffness;
-  p.shear = params.friction > 0 && !contact.sliding ? params.shearStiffness : 0.0;
+  p.shearPoint = contact.point;  // where the wall's shear spring is loaded
+  p.shear = params.friction > 0 ? params.shearStiffness : 0.0;
+  const Vec3 shear = contact.force - normal * normal.dot(contact.force);  // on the body
+  if (contact.sliding && shear.squaredNorm() > 0) p.slip = -shear.normalized();
   return p;
 }
 

@@ -23,7 +23,11 @@ namespace claydem::engine {
 
 // Adds a patch acting on a body with centroid `centroid` to its 6x6 stiffness `K`
 // (translation, rotation about the centroid). The sign of the patch's normal is irrelevant.
-void addStiffnessPatch(Mat6& K, const physics::StiffnessPatch& patch, const Vec3& centroid);
+// `load` is the net force on the body [pN] and `side` +1 if it is the patch's body 1 (or
+// a wall's body), -1 if body 2: a slipping shear spring (patch.slip) is left out while the
+// load drives the body on along its slip, as the one-sided tangent of a Coulomb slider.
+void addStiffnessPatch(Mat6& K, const physics::StiffnessPatch& patch, const Vec3& centroid,
+                       const Vec3& load = Vec3::Zero(), double side = 1.0);
 
 // The patch of a wall contact: the wall's normal at the deepest vertex (where the overlap is
 // measured), spread over the penetrating vertices, with the shear spring while it sticks.

@@ -7,7 +7,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -252,15 +251,15 @@ TEST(GenerationTest, BadParametersFailWithTheValue) {
   EXPECT_FALSE(result.ok());
 }
 
-TEST(GenerationTest, TwoThousandPlateletsAreQuick) {
+// 2000 platelets are placed (its speed is measured in tools/bench, BM_Generate: speed targets
+// are benchmarks, never timed tests).
+TEST(GenerationTest, TwoThousandPlateletsArePlaced) {
   GenerationParams params;
   params.count = 2000;
-  const auto start = std::chrono::steady_clock::now();
   const Configuration config = generate(params);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_EQ(config.size(), 2000u);
-  EXPECT_LT(seconds, 5.0);  // ~0.05 s in Release; generous for Debug and sanitizer builds
+  EXPECT_EQ(config.positions.size(), 2000u);
+  EXPECT_EQ(config.orientations.size(), 2000u);
 }
 
 }  // namespace

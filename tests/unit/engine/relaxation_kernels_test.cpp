@@ -62,20 +62,62 @@ TEST(BlockMass, ASpreadContactResistsTippingAcrossItsLengthOnly) {
   EXPECT_NEAR(across.dot(k * across), 6e5 * 150.0 * 150.0, 1e-6 * 6e5 * 150.0 * 150.0);
 }
 
-TEST(BlockMass, ASlidingContactHasNoShearStiffnessAStickingOneHas) {
+// The shear spring's tangent stiffness is one-sided while it slips (a Coulomb slider): none
+// while the body's load drives it on along its slip, K_s once the slip would reverse (the
+// spring unloads elastically); a sticking spring always has K_s.
+TEST(BlockMass, ASlippingSpringIsFreeOnlyWhileItsLoadKeepsTheSlipGoing) {
   physics::StiffnessPatch patch;
   patch.point = Vec3(0, 0, -20.0);
+  patch.shearPoint = patch.point;
   patch.direction = Vec3(0, 0, 1);
   patch.normal = 6e5;
+  patch.shear = 3e5;
   Vec6 slide = Vec6::Zero();
   slide(0) = 1.0;
+  auto shearStiffness = [&](const Vec3& load, double side) {
+    Mat6 k = Mat6::Zero();
+    addStiffnessPatch(k, patch, Vec3::Zero(), load, side);
+    return slide.dot(k * slide);
+  };
+  const Vec3 along(2e-4, 0, -4e-4), against(-2e-4, 0, -4e-4);
+  EXPECT_NEAR(shearStiffness(along, 1.0), 3e5, 1e-6) << "sticking: K_s whatever the load";
+  patch.slip = Vec3(1, 0, 0);  // body 1 slides along +x
+  EXPECT_LT(shearStiffness(along, 1.0), 1e-9) << "the load drives body 1 on along its slip";
+  EXPECT_NEAR(shearStiffness(against, 1.0), 3e5, 1e-6) << "the slip would reverse";
+  // Body 2 slides along -x relative to body 1.
+  EXPECT_LT(shearStiffness(against, -1.0), 1e-9);
+  EXPECT_NEAR(shearStiffness(along, -1.0), 3e5, 1e-6);
+  EXPECT_NEAR(shearStiffness(Vec3::Zero(), 1.0), 3e5, 1e-6) << "no load: the spring counts";
+  // The geometric stiffness |F| / d is not friction's: it counts while the spring slips.
+  patch.geometric = 1e3;
+  EXPECT_NEAR(shearStiffness(along, 1.0), 1e3, 1e-9);
+  EXPECT_NEAR(shearStiffness(against, 1.0), 3e5 + 1e3, 1e-6);
+}
+
+// The shear spring acts where its increment is measured (the contact's force point), not at
+// the deepest vertex where the normal overlap is: a platelet lying flat on a floor with its
+// deepest vertex at a corner turns freely about the vertical through the penetration
+// centroid (its shear spring does not move), and not about the corner.
+TEST(BlockMass, AWallsShearSpringActsAtThePenetrationCentroid) {
+  physics::WallContactForce contact;
+  contact.contact = true;
+  contact.point = Vec3(0, 0, -20.0);        // the penetrating vertices' centroid
+  contact.deepest = Vec3(300.0, 0, -20.0);  // one corner a little deeper
+  contact.force = Vec3(0, 0, 4e-4);
+  physics::WallContactParams params;
+  params.normalStiffness = 6e5;
+  params.shearStiffness = 3e5;
+  params.friction = 0.5;
+  const physics::StiffnessPatch patch = wallPatch(contact, Vec3::UnitZ(), params);
+  EXPECT_EQ(patch.shearPoint, contact.point);
+  EXPECT_EQ(patch.point, contact.deepest);
   Mat6 k = Mat6::Zero();
   addStiffnessPatch(k, patch, Vec3::Zero());
-  EXPECT_LT(slide.dot(k * slide), 1e-9);
-  patch.shear = 3e5;
-  k.setZero();
-  addStiffnessPatch(k, patch, Vec3::Zero());
-  EXPECT_NEAR(slide.dot(k * slide), 3e5, 1e-6);
+  const Vec6 aboutCentre = turnAbout(contact.point, Vec3::Zero(), Vec3::UnitZ());
+  const Vec6 aboutCorner = turnAbout(contact.deepest, Vec3::Zero(), Vec3::UnitZ());
+  EXPECT_LT(aboutCentre.dot(k * aboutCentre), 1e-9 * k.norm());
+  EXPECT_NEAR(aboutCorner.dot(k * aboutCorner), 3e5 * 300.0 * 300.0,  // K_s r^2
+              1e-6 * 3e5 * 300.0 * 300.0);
 }
 
 TEST(ScrewStep, TheAxisOfTheTwistStaysPut) {

@@ -4,11 +4,11 @@
 // and without the colloidal forces; and SPEC 10's rest criteria (revised 2026-12-18) let a
 // platelet held by little more than its weight rest while a falling one blocks rest.
 //
-// OPEN (2026-12-18): the three DISABLED_ cases below do not reach rest within 40000 steps
-// with any of the four relaxations (docs/engine.md, "Relaxation": with K_n = 600 N/m a
-// contact holds a platelet's weight at an overlap of 7e-10 nm, and each relaxation either
-// freezes the weight-driven mode or chatters at that scale). They are the acceptance cases
-// of that item and stay here, disabled, until a relaxation passes them.
+// OPEN (2026-12-18): the two DISABLED_ cases below do not reach rest within 40000 steps with
+// any of the four relaxations (docs/engine.md, "Relaxation"); they are the acceptance cases
+// of that item and stay here, disabled, until a relaxation passes them. The tipping case
+// passes with the block relaxation since its shear springs act where they are loaded, count
+// one-sidedly while they slip, and no soft-mode floor is set.
 // A platelet weighs 4e-4 pN while a contact spring is 6e5 pN/nm: a scheme whose masses follow
 // the summed stiffness moves such a platelet ~1e-10 nm per step, so without the block masses
 // (engine/core/relaxation/block_mass.hpp) none of these cases ends.
@@ -83,17 +83,40 @@ long long relax(Simulation& sim, long long budget) {
 
 std::string verdict(const Simulation& sim) { return checkRest(RestCriteria{}, sim.stats()).failed; }
 
-// A platelet standing on its edge at 60 deg on a floor with friction tips over and lies flat.
-TEST(SimulationWeight, DISABLED_APlateletLandingOnItsEdgeTipsOver) {
+// A platelet standing on its edge at 60 deg on a floor with friction tips over and lies flat,
+// with the block relaxation (its masses follow the stiffness mode by mode, so tipping about
+// the touching edge keeps its true inertia) and no soft-mode floor.
+TEST(SimulationWeight, APlateletLandingOnItsEdgeTipsOver) {
   const std::vector<geometry::Prism> prisms = geometry::paperTemplates();
   SimulationParams p = params(false);
   p.wallFriction = 0.5;
+  p.integrator.relaxation = Relaxation::Block;
+  p.integrator.softModeFloor = 0;
   const Quat tilt(Eigen::AngleAxisd(60.0 * M_PI / 180.0, Vec3::UnitX()));
   Simulation sim(prisms, place(prisms, {{tilt, Vec3(2000, 2000, 0), 1.0}}), p);
   const long long steps = relax(sim, 40000);
   ASSERT_GT(steps, 0) << verdict(sim);
   EXPECT_GT(std::abs(sim.configuration().normal(0).z()), std::cos(0.5 * M_PI / 180.0));
   EXPECT_NEAR(lowestPoint(sim, 0), kDm, 1e-3);
+}
+
+// The capped relaxation freezes that tipping (its rotational inertia counts the floor's
+// stiffness), but the platelet must not chatter either: the floor's shear spring counts in
+// its masses along the floor. Before it did, the platelet kept its true mass along the floor
+// under a 300 N/m spring and slid back and forth by the free step, 5 nm, every step.
+TEST(SimulationWeight, APlateletOnAFloorWithFrictionDoesNotChatter) {
+  const std::vector<geometry::Prism> prisms = geometry::paperTemplates();
+  SimulationParams p = params(false);
+  p.wallFriction = 0.5;
+  const Quat tilt(Eigen::AngleAxisd(60.0 * M_PI / 180.0, Vec3::UnitX()));
+  Simulation sim(prisms, place(prisms, {{tilt, Vec3(2000, 2000, 0), 1.0}}), p);
+  double largest = 0;
+  for (int s = 1; s <= 2000; ++s) {
+    sim.step();
+    if (s > 1000) largest = std::max(largest, sim.stats().maxDisplacement);
+  }
+  EXPECT_TRUE(sim.wallContacts()[0][Wall::Floor].contact);
+  EXPECT_LT(largest, 1e-3) << "nm per step over steps 1001-2000";
 }
 
 // A platelet lying across a neighbour's rim with its centroid 110 nm beyond the rim tips off
