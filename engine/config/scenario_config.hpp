@@ -15,7 +15,7 @@
 // integrator:    {mode: quasi_static | dynamic, relaxation: capped | block | fire |
 //                 density_scaling, local_damping: 0.7, time_step: auto | "5 us", skin: 20 nm,
 //                 free_step: 5 nm, near_step_fraction: 0.1, gravity: 9.81 m/s^2,
-//                 stiffness_safety: 2.0, soft_mode_floor: 1e-6}
+//                 stiffness_safety: 2.0, soft_mode_floor: 0}
 // rest:          {mean_force_ratio: 1e-5, max_force_ratio: 1e-3, max_step: 1e-3 nm,
 //                 check_every: 50}                      (SPEC 10, revised 2026-12-18)
 // sedimentation: {max_steps: 400000, record_every: 2000}
@@ -95,9 +95,11 @@ struct IntegratorConfig {
   double gravity = 9.81 * (units::kMetre / (units::kSecond * units::kSecond));
   double stiffnessSafety = 2.0;  // scaled mass = safety * (sum of stiffnesses) * dt^2
   // Block relaxations: no mode of a body's mass is lighter than this fraction of its mean
-  // stiffness (times s dt^2), so that round-off in forces 1e8 times a platelet's weight
-  // cannot drive a mode that nothing resists (docs/engine.md, "Relaxation").
-  double softModeFloor = 1e-6;
+  // stiffness (times s dt^2). Meant against round-off in forces 1e8 times a platelet's weight
+  // driving a mode that nothing resists; at 1e-6 it made a platelet tipping on an edge 3.6e4
+  // times heavier than it is, and with the shear springs fixed the DLVO bed relaxes better
+  // without it (docs/engine.md, "Relaxation", 2026-12-18): 0 by default.
+  double softModeFloor = 0.0;
 };
 
 // SPEC 10's rest criteria (revised 2026-12-18), shared by sedimentation and every load
