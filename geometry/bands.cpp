@@ -47,11 +47,11 @@ ChordPieces chordPieces(const SmallPolygon& polygon) {
   // Counter-clockwise from the leftmost vertex runs along the lower chain to the rightmost;
   // from the rightmost on along the upper chain back to the leftmost.
   Chain lower, upper;
-  for (int i = left;; i = (i + 1) % n) {
+  for (int i = left;; i = i + 1 < n ? i + 1 : 0) {
     lower.points[lower.size++] = polygon[i];
     if (i == right) break;
   }
-  for (int i = left;; i = (i + n - 1) % n) {
+  for (int i = left;; i = i > 0 ? i - 1 : n - 1) {
     upper.points[upper.size++] = polygon[i];
     if (i == right) break;
   }

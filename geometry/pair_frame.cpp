@@ -18,17 +18,27 @@ Vec3 anyNormalTo(const Vec3& z) {
 }
 
 // One facet of a prism (body z = -t/2 or +t/2), placed and projected onto the mid-plane.
+// A body vertex v lands at ((R v + c - o) . x, (R v + c - o) . y): two dot products with
+// the frame axes taken into the body frame (R^T x, R^T y). The body polygon is
+// counter-clockwise seen from body +z, so its projection is counter-clockwise exactly when
+// the body z axis points along the mid-plane normal (R e_z . z > 0; |R e_z . z| =
+// cos(theta / 2) >= cos 45 deg, never near zero), and is reversed otherwise.
 void projectFacet(const Prism& prism, const Pose& pose, bool top, const PairFrame& frame,
                   SmallPolygon& out) {
   const auto& vertices = prism.vertices();
   const int n = prism.edgeCount();
   const Mat3 rotation = pose.orientation.toRotationMatrix();
-  out.size = 0;
+  const Vec3 bodyX = rotation.transpose() * frame.x;
+  const Vec3 bodyY = rotation.transpose() * frame.y;
+  const Vec3 offset = pose.position - frame.origin;
+  const double x0 = offset.dot(frame.x), y0 = offset.dot(frame.y);
+  const bool counterClockwise = rotation.col(2).dot(frame.z) > 0;
+  const int first = top ? n : 0;
+  out.size = n;
   for (int i = 0; i < n; ++i) {
-    const Vec3 rel = pose.position + rotation * vertices[top ? i + n : i] - frame.origin;
-    out.push(Vec2(rel.dot(frame.x), rel.dot(frame.y)));
+    const Vec3& v = vertices[first + i];
+    out[counterClockwise ? i : n - 1 - i] = Vec2(x0 + bodyX.dot(v), y0 + bodyY.dot(v));
   }
-  makeCounterClockwise(out);
 }
 
 }  // namespace

@@ -29,7 +29,7 @@ void simplify(SmallPolygon& polygon, double tolerance) {
     const int m = polygon.size;
     for (int i = 0; i < m; ++i) {
       const Vec2& prev = kept > 0 ? polygon[kept - 1] : polygon[m - 1];
-      const Vec2& next = polygon[(i + 1) % m];
+      const Vec2& next = polygon[i + 1 < m ? i + 1 : 0];
       const Vec2 a = polygon[i] - prev;
       const Vec2 b = next - polygon[i];
       const double c = cross(a, b);
@@ -52,10 +52,9 @@ void copyPolygon(SmallPolygon& to, const SmallPolygon& from) {
 }  // namespace
 
 double signedDoubleArea(const SmallPolygon& polygon) {
-  double sum = 0;
-  for (int i = 0; i < polygon.size; ++i) {
-    sum += cross(polygon[i], polygon[(i + 1) % polygon.size]);
-  }
+  if (polygon.size == 0) return 0;
+  double sum = cross(polygon[polygon.size - 1], polygon[0]);
+  for (int i = 0; i + 1 < polygon.size; ++i) sum += cross(polygon[i], polygon[i + 1]);
   return sum;
 }
 
@@ -92,7 +91,7 @@ PolygonSpread polygonSpread(const SmallPolygon& polygon) {
   Eigen::Matrix2d second = Eigen::Matrix2d::Zero();
   for (int i = 0; i < polygon.size; ++i) {
     const Vec2 a = polygon[i] - out.centroid;
-    const Vec2 b = polygon[(i + 1) % polygon.size] - out.centroid;
+    const Vec2 b = polygon[i + 1 < polygon.size ? i + 1 : 0] - out.centroid;
     const double w = cross(a, b);
     twiceArea += w;
     const Vec2 s = a + b;
@@ -128,18 +127,21 @@ void intersectConvex(const SmallPolygon& subject, const SmallPolygon& clip, Smal
   int target = 0;
   for (int e = 0; e < clip.size && current->size > 0; ++e) {
     const Vec2& a = clip[e];
-    const Vec2 edge = clip[(e + 1) % clip.size] - a;
+    const Vec2 edge = clip[e + 1 < clip.size ? e + 1 : 0] - a;
     SmallPolygon& next = *buffers[target];
     next.size = 0;
-    // Inside = on the left of the directed edge (counter-clockwise clip polygon).
+    // Inside = on the left of the directed edge (counter-clockwise clip polygon). The
+    // subject is walked as edges (p, q) from its last vertex round to it again, without an
+    // index modulo (an integer division per vertex).
     const int n = current->size;
-    double sp = cross(edge, (*current)[0] - a);
+    const Vec2* p = &(*current)[n - 1];
+    double sp = cross(edge, *p - a);
     for (int i = 0; i < n; ++i) {
-      const Vec2& p = (*current)[i];
-      const Vec2& q = (*current)[(i + 1) % n];
+      const Vec2& q = (*current)[i];
       const double sq = cross(edge, q - a);
-      if (sp >= 0) next.push(p);
-      if ((sp >= 0) != (sq >= 0)) next.push(p + (sp / (sp - sq)) * (q - p));
+      if ((sp >= 0) != (sq >= 0)) next.push(*p + (sp / (sp - sq)) * (q - *p));
+      if (sq >= 0) next.push(q);
+      p = &q;
       sp = sq;
     }
     current = &next;

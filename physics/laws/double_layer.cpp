@@ -9,6 +9,9 @@ namespace claydem::physics {
 
 double DoubleLayerLadder::value(int level, double h) const {
   const double zeta = std::max(0.0, halfKappa_ * h);
+  // Level 0, the pressure itself (every quadrature node), interpolates c alone: the same
+  // arithmetic as tails(zeta)[0], without the three tail levels.
+  if (level == 0) return pressureScale_ * table_->excessPressure(zeta);
   double scale = pressureScale_;
   for (int k = 0; k < level; ++k) scale *= lengthScale_;
   return scale * table_->tails(zeta)[level];
@@ -62,6 +65,7 @@ Wrench doubleLayerExact(const geometry::PairFrame& frame, const geometry::ChordP
   double hStart = std::max(frame.gapAt(pieces.pieces[0].xa) + shift, kMinSeparation);
   LadderLevels<DoubleLayerLadder> atStart{};
   bool startReady = false;
+  double hConstant = -1, pConstant = 0;  // the pressure at the last constant separation
   for (int q = 0; q < pieces.size; ++q) {
     const geometry::ChordPiece& piece = pieces.pieces[q];
     const double d = piece.width();
@@ -75,17 +79,33 @@ Wrench doubleLayerExact(const geometry::PairFrame& frame, const geometry::ChordP
     const double slope = (hEnd == rawEnd && hStart == frame.gapAt(piece.xa) + shift)
                              ? frame.hSlope
                              : (hEnd - hStart) / d;
-    if (!startReady) atStart = ladder.levels(hStart);
-    const LadderLevels<DoubleLayerLadder> atEnd = ladder.levels(hEnd);
     // Along the piece, u = x - xa in [0, d]: h = h(xa) + shift + hSlope u.
-    const auto m = segmentMoments<2>(ladder, 0, hStart, slope, d, atStart, atEnd);
+    std::array<double, 3> m;
+    if (slope == 0) {
+      // Parallel facets: the pressure is constant, int_0^d u^j p du = p d^(j+1) / (j + 1),
+      // one table lookup for all pieces at the same separation.
+      if (hStart != hConstant) {
+        hConstant = hStart;
+        pConstant = ladder.pressure(hStart);
+      }
+      m = {pConstant * d, pConstant * d * d / 2.0, pConstant * d * d * d / 3.0};
+      startReady = false;
+    } else if (useQuadrature(ladder, hStart, slope, d)) {
+      // Gauss-Legendre of the pressure alone: the ladder levels at the ends are not needed.
+      m = quadratureMoments<2>(ladder, 0, hStart, slope, d);
+      startReady = false;
+    } else {
+      if (!startReady) atStart = ladder.levels(hStart);
+      const LadderLevels<DoubleLayerLadder> atEnd = ladder.levels(hEnd);
+      m = segmentMoments<2>(ladder, 0, hStart, slope, d, atStart, atEnd);
+      atStart = atEnd;
+      startReady = true;
+    }
     const geometry::ChordWeights w = geometry::chordWeights(piece);
     force += w.area(m);
     momentX += w.momentX(m);
     momentY += w.momentY(m);
     hStart = hEnd;
-    atStart = atEnd;
-    startReady = true;
   }
   return midPlaneWrench(frame, force, momentX, momentY);
 }

@@ -49,6 +49,12 @@ Wrench vanDerWaalsExact(const geometry::PairFrame& frame, const geometry::ChordP
     }
   };
   CachedLevels nearStart{&ladder}, farStart{&ladder}, nearEnd{&ladder}, farEnd{&ladder};
+  // {T_1, T_2} at the last constant distance (parallel facets), near and far facet.
+  struct Constant {
+    double h = -1;
+    std::array<double, 2> t{};
+  };
+  Constant nearConstant, farConstant;
   for (int q = 0; q < pieces.size; ++q) {
     const geometry::ChordPiece& piece = pieces.pieces[q];
     const double d = piece.width();
@@ -59,8 +65,20 @@ Wrench vanDerWaalsExact(const geometry::PairFrame& frame, const geometry::ChordP
       std::array<double, 3> t1{};
       std::array<double, 2> t2{};
     };
-    auto moments = [&](double h0, CachedLevels& start, CachedLevels& end) {
+    auto moments = [&](double h0, CachedLevels& start, CachedLevels& end, Constant& constant) {
       Moments m;
+      if (D.slope == 0) {
+        // Parallel facets: T_1 and T_2 are constant along the piece,
+        // int_0^d u^j T du = T d^(j+1) / (j + 1), evaluated once for every piece at h0.
+        if (h0 != constant.h) {
+          constant.h = h0;
+          constant.t = ladder.levels12(h0);
+        }
+        const double level1 = constant.t[0], level2 = constant.t[1];
+        m.t1 = {level1 * d, level1 * d * d / 2.0, level1 * d * d * d / 3.0};
+        m.t2 = {level2 * d, level2 * d * d / 2.0};
+        return m;
+      }
       if (useQuadrature(ladder, h0, D.slope, d)) {
         visitQuadratureNodes(ladder, h0, D.slope, d, [&](double u, double weight) {
           const auto t = ladder.levels12(h0 + D.slope * u);
@@ -79,8 +97,8 @@ Wrench vanDerWaalsExact(const geometry::PairFrame& frame, const geometry::ChordP
       m.t2 = segmentMoments<1>(ladder, 2, h0, D.slope, d, s0, s1);
       return m;
     };
-    const Moments nearM = moments(D.start, nearStart, nearEnd);    // T_k(D)
-    const Moments farM = moments(D.start + t1, farStart, farEnd);  // T_k(D + t1)
+    const Moments nearM = moments(D.start, nearStart, nearEnd, nearConstant);   // T_k(D)
+    const Moments farM = moments(D.start + t1, farStart, farEnd, farConstant);  // T_k(D + t1)
     const auto& near1 = nearM.t1;
     const auto& far1 = farM.t1;
     const auto& near2 = nearM.t2;

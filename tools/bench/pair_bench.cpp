@@ -3,7 +3,8 @@
 //
 // The pairs are two of the paper's templates (octagons of 0.64 um^2, 40 nm thick) at the
 // DEM's Table 1 medium: a near face-to-face pair (theta = 3 deg, d_n = 2 nm), an exactly
-// parallel one (d_n = 1.5 nm) and an edge-to-face one (theta = 80 deg, cuboid scheme).
+// parallel one (d_n = 1.5 nm), an edge-to-face one (theta = 80 deg, cuboid scheme) and a
+// contact pair (parallel, d_n = 0.5 nm < d_m: the contact region and the normal force).
 #include <benchmark/benchmark.h>
 
 #include "engine/pair_sweep.hpp"
@@ -37,14 +38,15 @@ struct Scene {
 };
 
 Scene& scene(int which) {
-  static Scene nearPair(3.0, 2.0), parallel(0.0, 1.5), edgeToFace(80.0, 2.0);
-  return which == 0 ? nearPair : which == 1 ? parallel : edgeToFace;
+  static Scene nearPair(3.0, 2.0), parallel(0.0, 1.5), edgeToFace(80.0, 2.0), contact(0.0, 0.5);
+  return which == 0 ? nearPair : which == 1 ? parallel : which == 2 ? edgeToFace : contact;
 }
 
 void setLabel(benchmark::State& state, int which) {
   state.SetLabel(which == 0   ? "theta 3 deg, 2 nm"
                  : which == 1 ? "parallel, 1.5 nm"
-                              : "theta 80 deg, 2 nm");
+                 : which == 2 ? "theta 80 deg, 2 nm"
+                              : "parallel, 0.5 nm (contact)");
 }
 
 void BM_FullPairEvaluation(benchmark::State& state) {
@@ -61,7 +63,7 @@ void BM_FullPairEvaluation(benchmark::State& state) {
   setLabel(state, static_cast<int>(state.range(0)));
   state.counters["bands"] = static_cast<double>(state.range(1) == 0 ? 0 : 8);
 }
-BENCHMARK(BM_FullPairEvaluation)->ArgsProduct({{0, 1, 2}, {0, 1}})->ArgNames({"pair", "bands8"});
+BENCHMARK(BM_FullPairEvaluation)->ArgsProduct({{0, 1, 2, 3}, {0, 1}})->ArgNames({"pair", "bands8"});
 
 // As in a time step of the engine: the pair's history keeps the previous step's closest
 // features (PrismGjkCache), so the distance query is warm-started.
@@ -80,7 +82,7 @@ void BM_FullPairEvaluationWarm(benchmark::State& state) {
   setLabel(state, static_cast<int>(state.range(0)));
 }
 BENCHMARK(BM_FullPairEvaluationWarm)
-    ->ArgsProduct({{0, 1, 2}, {0, 1}})
+    ->ArgsProduct({{0, 1, 2, 3}, {0, 1}})
     ->ArgNames({"pair", "bands8"});
 
 void BM_FullPairEvaluationBulletGjk(benchmark::State& state) {

@@ -249,5 +249,32 @@ TEST(MidplaneKernels, ThetaZeroAndNinetyAreFiniteAndContinuous) {
   }
 }
 
+// Parallel facets (h'(x) = 0 exactly) take a shortcut in the exact kernels: the pressure and
+// the vdW levels are constant over I and evaluated once. A slope of 1e-200 changes h by
+// nothing representable, so the general (quadrature) path must give the same wrench to
+// round-off, with and without the SPEC 7 shift.
+TEST(MidplaneKernels, ParallelShortcutMatchesTheGeneralPath) {
+  const physics::Medium medium(physics::MediumParams::paperTable1(0.16));
+  const physics::DoubleLayerLadder dl(medium);
+  const auto a = testing::plateletA(), b = testing::plateletB();
+  const physics::VanDerWaalsSlabLadder vdw(medium.params().hamaker, b.thickness());
+  for (double gap : {0.5, 1.5, 4.0}) {
+    for (double spin : {0.0, 17 * kDeg, 61 * kDeg}) {
+      const Pair p = makePair(a, b, 0.0, spin, Vec2(40, -25), gap);
+      ASSERT_EQ(p.frame.hSlope, 0.0);
+      ASSERT_GT(p.pieces.size, 0);
+      PairFrame tilted = p.frame;
+      tilted.hSlope = 1e-200;
+      const double shift = std::max(0.0, 0.9 - gap);
+      expectWrenchNear(physics::doubleLayerExact(p.frame, p.pieces, dl, shift),
+                       physics::doubleLayerExact(tilted, p.pieces, dl, shift), p.pose1.position,
+                       500, 1e-13, "dl shortcut");
+      expectWrenchNear(physics::vanDerWaalsExact(p.frame, p.pieces, vdw, a.thickness(), shift),
+                       physics::vanDerWaalsExact(tilted, p.pieces, vdw, a.thickness(), shift),
+                       p.pose1.position, 500, 1e-13, "vdw shortcut");
+    }
+  }
+}
+
 }  // namespace
 }  // namespace claydem
