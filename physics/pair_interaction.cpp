@@ -168,14 +168,12 @@ PairCore evaluateCore(const PlacedPrism& platelet1, const PlacedPrism& platelet2
         plane.normal = frame.n2.dot(c1 - c2) >= 0 ? frame.n2 : Vec3(-frame.n2);
         plane.offset = plane.normal.dot(c2) + 0.5 * prism2.thickness();
         plane.thickness = prism2.thickness();
-        double lowest = std::numeric_limits<double>::infinity();
-        for (const Vec3& v : prism1.vertices()) {
-          lowest = std::min(lowest, plane.normal.dot(platelet1.pose.toWorld(v)) - plane.offset);
-        }
-        const double cuboidShift = std::max(shift, params.mechanicalGap - lowest);
         // Only the part of the cuboid over platelet 2's facet is attracted by it
         // (docs/physics.md, "Cuboid footprint"); SPEC 6's slab is infinite.
         const Parallelepiped cuboid = edgeToFaceCuboid(prism1, platelet1.pose, plane);
+        // The cuboid's corner E is platelet 1's vertex nearest to the plane (SPEC 6).
+        const double lowest = plane.distance(cuboid.corner);
+        const double cuboidShift = std::max(shift, params.mechanicalGap - lowest);
         const double fraction = cuboidFootprintFraction(cuboid, prism2, platelet2.pose);
         if (fraction > 0) {
           out.vanDerWaals = parallelepipedAttraction(cuboid, plane, ladder, cuboidShift);

@@ -18,10 +18,14 @@
 // signed sum of T_3 over the 8 vertices divided by p1 p2 p3. The closed form is 0/0 as
 // p -> 0 (an edge parallel to the plane, theta = 90 deg exactly): where the separation
 // changes by less than the kernel's smooth length along the direction, that
-// direction is integrated by 8-point Gauss-Legendre instead, evaluating the remaining
-// directions' integral at each node. Either branch is accurate, so the result is continuous
-// across the switch. The deepest level reached is T_4 (three closed-form directions, one of
-// them with the linear weight), the ladder's highest.
+// direction is integrated by Gauss-Legendre instead, evaluating the remaining
+// directions' integral at each node, with 2, 4 or 8 nodes by the rule of
+// physics/ladder_integral.hpp (visitQuadratureNodes: r = p / h0 <= 2e-3, <= 0.1, <= 1).
+// That rule's bound holds here: the remaining directions' integral, as a function of the
+// separation h0 + p u of the node, is analytic except where the box reaches h = 0, the same
+// singularity as T_k(h) itself (rates are >= 0, so the inner box lies at h >= h0 + p u). Either
+// branch is accurate, so the result is continuous across the switch. The deepest level reached is
+// T_4 (three closed-form directions, one of them with the linear weight), the ladder's highest.
 //
 // Two preparations keep both branches well conditioned:
 //  - Directions with p < 0 are reflected (u -> 1 - u) so that every rate is >= 0 and the
@@ -73,17 +77,18 @@ BoxMoments boxMoments(const VanDerWaalsSlabLadder& ladder, int level, double h0,
   // cancellations, so this kernel keeps the strict switch p <= smoothLength(h0) (not the
   // ladder's kClosedFormAbove) and the argument above holds.
   if (p <= ladder.smoothLength(h0)) {
-    // Nearly parallel direction: GL8 along u_d of the remaining directions' integral.
-    for (int q = 0; q < GaussLegendre8::kSize; ++q) {
-      const double u = GaussLegendre8::kNodes[q];
-      const double w = GaussLegendre8::kWeights[q];
+    // Nearly parallel direction: Gauss-Legendre along u_d of the remaining directions'
+    // integral (8 nodes up to r = p / h0 = 1, 4 below 0.1, 2 below 2e-3: a direction that
+    // changes the separation by a few percent, as the cuboid's shallow edge does at its far
+    // corners, needs no more than 4).
+    visitQuadratureNodes(ladder, h0, p, 1.0, [&](double u, double w) {
       const BoxMoments inner = boxMoments(ladder, level, h0 + p * u, rates, d + 1, withFirst);
       out[0] += w * inner[0];
       if (withFirst) {
         out[1 + d] += w * u * inner[0];
         for (int i = d + 1; i < kDirections; ++i) out[1 + i] += w * inner[1 + i];
       }
-    }
+    });
     return out;
   }
   // Closed form along u_d: each T_m becomes end values of T_{m+1} (and T_{m+2} for the
@@ -205,6 +210,23 @@ double cuboidFootprintFraction(const Parallelepiped& box, const geometry::Prism&
   face.push(project(box.corner + box.edge1));
   face.push(project(box.corner + box.edge1 + box.edge2));
   face.push(project(box.corner + box.edge2));
+  // The usual case (every configuration of the paper's figures): all four corners over the
+  // facet. A convex polygon contains the convex hull of any points inside it, so the whole
+  // face is over the facet and the fraction is exactly 1; no clipping needed.
+  const std::vector<Vec2>& rim = prism2.polygon().vertices();  // counter-clockwise
+  bool allInside = true;
+  for (int k = 0; k < face.size && allInside; ++k) {
+    const Vec2& q = face[k];
+    for (std::size_t i = 0; i < rim.size(); ++i) {
+      const Vec2& a = rim[i];
+      const Vec2& b = rim[i + 1 < rim.size() ? i + 1 : 0];
+      if ((b.x() - a.x()) * (q.y() - a.y()) - (b.y() - a.y()) * (q.x() - a.x()) < 0) {
+        allInside = false;
+        break;
+      }
+    }
+  }
+  if (allInside) return 1.0;
   geometry::makeCounterClockwise(face);
   const double faceArea = geometry::area(face);
   const double scale = box.edge1.norm() * box.edge2.norm();

@@ -17,7 +17,9 @@
 #include <vector>
 
 #include "geometry/convex_polygon.hpp"
+#include "geometry/polygon_clip.hpp"
 #include "geometry/prism.hpp"
+#include "geometry/templates.hpp"
 #include "physics/gauss_legendre.hpp"
 #include "physics/laws/separation_floor.hpp"
 #include "physics/units.hpp"
@@ -674,6 +676,77 @@ TEST(VanDerWaalsCuboid, PlateletBesideTheRimIsNotAttractedByTheMissingPlane) {
   const Pose over = place(300, 1);  // faces at x = 280 .. 320, 1 nm above the facet
   const Parallelepiped overBox = edgeToFaceCuboid(standing, over, plane);
   EXPECT_DOUBLE_EQ(cuboidFootprintFraction(overBox, square, pose2), 1.0);
+}
+
+// The fraction skips the clipping when all four corners of the face project inside
+// platelet 2's polygon (then it is exactly 1). Over a sweep of faces around and across the
+// rim of a paper template, in every orientation, it must equal the clipped area ratio.
+TEST(VanDerWaalsCuboid, FootprintShortcutMatchesTheClippedAreaRatio) {
+  const auto templates = geometry::paperTemplates();
+  const geometry::Prism& prism2 = templates[6];
+  Pose pose2;
+  pose2.position = Vec3(10, -20, -20);
+  pose2.orientation = Quat(Eigen::AngleAxisd(0.4, Vec3(0.1, 0.2, 1.0).normalized()));
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> centre(-600, 600), unit(-1, 1), length(20, 400);
+  int inside = 0, straddling = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    Parallelepiped box;
+    box.corner = pose2.toWorld(Vec3(centre(rng), centre(rng), 20 + 5 * (unit(rng) + 1)));
+    box.edge1 = length(rng) * Vec3(unit(rng), unit(rng), 0.3 * unit(rng));
+    box.edge2 = length(rng) * Vec3(unit(rng), unit(rng), 0.3 * unit(rng));
+    box.edge3 = Vec3(0, 0, 1);
+    // Reference: the projected face clipped by the facet polygon, in platelet 2's frame.
+    geometry::SmallPolygon face, facet, clipped;
+    for (const Vec3& corner :
+         {box.corner, Vec3(box.corner + box.edge1), Vec3(box.corner + box.edge1 + box.edge2),
+          Vec3(box.corner + box.edge2)}) {
+      const Vec3 b = pose2.orientation.conjugate() * (corner - pose2.position);
+      face.push(Vec2(b.x(), b.y()));
+    }
+    geometry::makeCounterClockwise(face);
+    const double faceArea = geometry::area(face);
+    if (!(faceArea > 1e-6 * box.edge1.norm() * box.edge2.norm())) continue;
+    for (const Vec2& v : prism2.polygon().vertices()) facet.push(v);
+    geometry::intersectConvex(face, facet, clipped);
+    const double expected = clipped.empty() ? 0.0 : geometry::area(clipped) / faceArea;
+    const double fraction = cuboidFootprintFraction(box, prism2, pose2);
+    EXPECT_NEAR(fraction, expected, 1e-12) << "trial " << trial;
+    if (fraction == 1.0) ++inside;
+    if (fraction > 0 && fraction < 1) ++straddling;
+  }
+  EXPECT_GT(inside, 50);  // the sweep exercises the shortcut and the clip
+  EXPECT_GT(straddling, 50);
+}
+
+// The edge-to-face cuboids of a paper template from the switch angle to 90 deg: a shallow
+// edge is integrated with 2, 4 or 8 Gauss-Legendre nodes depending on how much it changes
+// the separation (r = p / h0 at each corner); every choice must match brute force.
+TEST(VanDerWaalsCuboid, EdgeToFaceCuboidsOfATemplateMatchBruteForce) {
+  const auto templates = geometry::paperTemplates();
+  const geometry::Prism& prism1 = templates[3];
+  SlabPlane plane;
+  plane.thickness = 40;
+  double worst = 0;
+  for (double thetaDeg : {74.0, 80.0, 86.0, 89.9, 90.0}) {
+    for (double spin : {0.0, 0.3, 1.1}) {
+      for (double gap : {0.5, 2.0, 8.0}) {
+        Pose pose;
+        pose.orientation = Quat(Eigen::AngleAxisd(thetaDeg * units::kDegree, Vec3::UnitY())) *
+                           Quat(Eigen::AngleAxisd(spin, Vec3::UnitZ()));
+        double lowest = 1e300;
+        for (const Vec3& v : prism1.vertices())
+          lowest = std::min(lowest, (pose.orientation * v).z());
+        pose.position = Vec3(0, 0, gap - lowest);
+        const Parallelepiped box = edgeToFaceCuboid(prism1, pose, plane);
+        const Comparison c = compare(box, plane, gap < 0.9 ? 0.9 - gap : 0.0);
+        EXPECT_LT(c.force, 1e-9) << thetaDeg << " deg, spin " << spin << ", gap " << gap;
+        EXPECT_LT(c.moment, 1e-9) << thetaDeg << " deg, spin " << spin << ", gap " << gap;
+        worst = std::max({worst, c.force, c.moment});
+      }
+    }
+  }
+  std::printf("template cuboids: worst relative error %.2e\n", worst);
 }
 
 }  // namespace
