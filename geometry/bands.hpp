@@ -13,10 +13,14 @@
 
 namespace claydem::geometry {
 
+// No default member initialisers: ChordPieces holds kCapacity (128) of them in a fixed
+// array, which would otherwise be zeroed (6 KiB, ~770 instructions) on every pair
+// evaluation although only the first `size` are ever read. Value-initialise (ChordPiece{})
+// where zeros are wanted.
 struct ChordPiece {
-  double xa = 0, xb = 0;    // abscissa range, xa < xb [nm]
-  double loA = 0, loB = 0;  // y_lo at xa and xb
-  double hiA = 0, hiB = 0;  // y_hi at xa and xb
+  double xa, xb;    // abscissa range, xa < xb [nm]
+  double loA, loB;  // y_lo at xa and xb
+  double hiA, hiB;  // y_hi at xa and xb
 
   double width() const { return xb - xa; }
 };

@@ -155,7 +155,10 @@ Clip clipByHalfSpace(const HalfSpace& hs, Scratch& s) {
   if (lowest > 0) return Clip::Empty;
 
   // A convex face clipped by a plane gains at most one point and gives at most two
-  // crossings, each pushed to the cap (every crossing is shared by two faces).
+  // crossings. Every crossing lies on an edge shared by two faces, which run along it in
+  // opposite directions: only the face leaving the half-space there pushes it to the cap,
+  // so the cap gets each crossing once (a face with a crossing keeps >= 3 points, so
+  // none is lost with a dropped face).
   Polyhedron& out = s.next;
   out.clear();
   out.reserve(in.pointCount + 3 * in.faceCount, in.faceCount + 1);
@@ -173,14 +176,14 @@ Clip clipByHalfSpace(const HalfSpace& hs, Scratch& s) {
       if (sk <= 0) out.push(in[k]);
       if ((sk <= 0) != (sm <= 0)) {
         // From the inside end, so that the two faces sharing this edge (which run along it
-        // in opposite directions) give bitwise the same point, and the cap gets it twice.
+        // in opposite directions) give bitwise the same point.
         const bool inside = sk <= 0;
         const Vec3& a = inside ? in[k] : in[m];
         const Vec3& b = inside ? in[m] : in[k];
         const double sa = inside ? sk : sm, sb = inside ? sm : sk;
         const Vec3 crossing = a + (b - a) * (sa / (sa - sb));
         out.push(crossing);
-        s.cap[static_cast<std::size_t>(caps++)] = crossing;
+        if (inside) s.cap[static_cast<std::size_t>(caps++)] = crossing;
       }
     }
     if (out.openFaceSize() >= 3) {
