@@ -11,23 +11,35 @@ namespace claydem::physics {
 namespace {
 
 // Distance-from-plane-2 profile of platelet 1's facing facet along a mid-plane segment:
-// D(u) = start + slope u for u = x - xa in [0, width].
+// D(u) = start + slope u for u = x - xa in [0, width]; end = D(width), evaluated from the
+// segment's own end abscissa (equal to start + slope width up to rounding), so that
+// adjacent pieces share it bitwise and the ladder levels there are evaluated once.
 struct DistanceProfile {
   double start = 0;
   double slope = 0;
+  double end = 0;
 };
 
 DistanceProfile facetDistance(const geometry::PairFrame& frame, double xa, double width,
                               double shift) {
   const double c = frame.cosHalf;
   const SeparationSegment s = floorSegment(c * frame.gapAt(xa) + shift, c * frame.hSlope, width);
-  return {s.start, s.slope};
+  return {s.start, s.slope, s.start + s.slope * width};
 }
 
-}  // namespace
+DistanceProfile pieceDistance(const geometry::PairFrame& frame, const geometry::ChordPiece& piece,
+                              double shift) {
+  DistanceProfile D = facetDistance(frame, piece.xa, piece.width(), shift);
+  D.end = std::max(frame.cosHalf * frame.gapAt(piece.xb) + shift, kMinSeparation);
+  return D;
+}
 
-Wrench vanDerWaalsExact(const geometry::PairFrame& frame, const geometry::ChordPieces& pieces,
-                        const VanDerWaalsSlabLadder& ladder, double thickness1, double shift) {
+// The exact kernel, compiled twice: Parallel (h'(x) = 0 exactly, so every distance profile
+// is constant) reads T_1 and T_2 once per distance instead of integrating them; the general
+// loop is left without that branch.
+template <bool Parallel>
+Wrench exactKernel(const geometry::PairFrame& frame, const geometry::ChordPieces& pieces,
+                   const VanDerWaalsSlabLadder& ladder, double thickness1, double shift) {
   const double c = frame.cosHalf;
   const double t1 = thickness1;
   double force = 0;               // integral of l Phi dx
@@ -58,16 +70,17 @@ Wrench vanDerWaalsExact(const geometry::PairFrame& frame, const geometry::ChordP
   for (int q = 0; q < pieces.size; ++q) {
     const geometry::ChordPiece& piece = pieces.pieces[q];
     const double d = piece.width();
-    const DistanceProfile D = facetDistance(frame, piece.xa, d, shift);
+    const DistanceProfile D = pieceDistance(frame, piece, shift);
     // int_0^d u^j T_1(h0 + slope u) du (j <= 2) and u^j T_2 (j <= 1), in one pass over the
     // quadrature nodes where quadrature applies.
     struct Moments {
       std::array<double, 3> t1{};
       std::array<double, 2> t2{};
     };
-    auto moments = [&](double h0, CachedLevels& start, CachedLevels& end, Constant& constant) {
+    auto moments = [&](double h0, double h1, CachedLevels& start, CachedLevels& end,
+                       Constant& constant) {
       Moments m;
-      if (D.slope == 0) {
+      if constexpr (Parallel) {
         // Parallel facets: T_1 and T_2 are constant along the piece,
         // int_0^d u^j T du = T d^(j+1) / (j + 1), evaluated once for every piece at h0.
         if (h0 != constant.h) {
@@ -92,13 +105,14 @@ Wrench vanDerWaalsExact(const geometry::PairFrame& frame, const geometry::ChordP
         return m;
       }
       const auto& s0 = start.at(h0);
-      const auto& s1 = end.at(h0 + D.slope * d);
+      const auto& s1 = end.at(h1);
       m.t1 = segmentMoments<2>(ladder, 1, h0, D.slope, d, s0, s1);
       m.t2 = segmentMoments<1>(ladder, 2, h0, D.slope, d, s0, s1);
       return m;
     };
-    const Moments nearM = moments(D.start, nearStart, nearEnd, nearConstant);   // T_k(D)
-    const Moments farM = moments(D.start + t1, farStart, farEnd, farConstant);  // T_k(D + t1)
+    const Moments nearM = moments(D.start, D.end, nearStart, nearEnd, nearConstant);  // T_k(D)
+    const Moments farM =
+        moments(D.start + t1, D.end + t1, farStart, farEnd, farConstant);  // T_k(D + t1)
     const auto& near1 = nearM.t1;
     const auto& far1 = farM.t1;
     const auto& near2 = nearM.t2;
@@ -128,6 +142,15 @@ Wrench vanDerWaalsExact(const geometry::PairFrame& frame, const geometry::ChordP
   const Vec3 firstMoment = mx * frame.x + my * frame.y + mz * frame.z;
   w.moment = -firstMoment.cross(frame.n2);
   return w;
+}
+
+}  // namespace
+
+Wrench vanDerWaalsExact(const geometry::PairFrame& frame, const geometry::ChordPieces& pieces,
+                        const VanDerWaalsSlabLadder& ladder, double thickness1, double shift) {
+  // With h'(x) = 0 the floored profiles (separation_floor.hpp) are constant as well.
+  return frame.hSlope == 0 ? exactKernel<true>(frame, pieces, ladder, thickness1, shift)
+                           : exactKernel<false>(frame, pieces, ladder, thickness1, shift);
 }
 
 Wrench vanDerWaalsBands(const geometry::PairFrame& frame, const geometry::ChordPieces& pieces,
