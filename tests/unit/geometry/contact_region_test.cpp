@@ -68,6 +68,31 @@ TEST(ContactRegion, ParallelFacetsGiveTheSlabOverTheirOverlap) {
   }
 }
 
+// Coincident planes: two equal squares stacked exactly, or turned by 90 deg or by 1e-13 rad
+// about their common axis, so that each lateral plane of one contains (to round-off) a lateral
+// face of the other. The clip then meets vertices on its plane and faces in it, where the
+// cap's crossings may not chain (geometry/contact_region.cpp falls back to ordering them by
+// angle); the region is still the box (100 + 2 by)^2 x (2 by - gap) half-way between the
+// facets.
+TEST(ContactRegion, CoincidentLateralPlanesGiveTheExactBox) {
+  const Prism square = squarePrism(100, 40);
+  const double gap = 0.5;
+  const Pose lower{};
+  for (double turn : {0.0, 1e-13, -1e-13, std::numbers::pi / 2, std::numbers::pi}) {
+    const Pose upper{Vec3(0, 0, 40 + gap), Quat(Eigen::AngleAxisd(turn, Vec3::UnitZ()))};
+    for (bool swapped : {false, true}) {
+      const ContactRegion r = swapped
+                                  ? contactRegion(square, lower, square, upper, kInflation, true)
+                                  : contactRegion(square, upper, square, lower, kInflation, true);
+      ASSERT_TRUE(r.valid) << turn;
+      const double side = 100 + 2 * kInflation;
+      EXPECT_NEAR(r.volume, side * side * (2 * kInflation - gap), 1e-9 * r.volume) << turn;
+      EXPECT_NEAR((r.centroid - Vec3(0, 0, 20 + 0.5 * gap)).norm(), 0.0, 1e-9) << turn;
+      EXPECT_NEAR(r.spread(0, 0), side * side / 12.0, 1e-9 * side * side) << turn;
+    }
+  }
+}
+
 TEST(ContactRegion, AnEdgeOnAFaceGivesTheWedgeAlongTheEdge) {
   // A square prism turned 45 deg about x rests its lowest edge (along x) on a flat one, 1 nm
   // deep into the inflated facet. The inflated cross-section there is a right-angled corner
