@@ -65,13 +65,35 @@ constexpr int kDirections = 3;
 // moments[1 + i] (i >= d) = the same with the weight u_i. Rates are >= 0.
 using BoxMoments = std::array<double, 1 + kDirections>;
 
-BoxMoments boxMoments(const VanDerWaalsSlabLadder& ladder, int level, double h0,
-                      const std::array<double, kDirections>& rates, int d, bool withFirst) {
+// The last direction (d = kDirections - 1) of boxMoments, with its end values read from the
+// ladder directly instead of through one more level of the recursion (most of the calls are
+// here): the same operations in the same order, so the same result.
+BoxMoments lastDirection(const VanDerWaalsSlabLadder& ladder, int level, double h0, double p,
+                         bool withFirst) {
+  constexpr int d = kDirections - 1;
   BoxMoments out{};
-  if (d == kDirections) {
-    out[0] = ladder.value(level, h0);
+  if (p <= ladder.smoothLength(h0)) {
+    visitQuadratureNodes(ladder, h0, p, 1.0, [&](double u, double w) {
+      const double inner = ladder.value(level, h0 + p * u);
+      out[0] += w * inner;
+      if (withFirst) out[1 + d] += w * u * inner;
+    });
     return out;
   }
+  const double invP = 1.0 / p;
+  const double hi = ladder.value(level + 1, h0 + p);
+  out[0] = (ladder.value(level + 1, h0) - hi) * invP;
+  if (withFirst) {
+    const double lo2 = ladder.value(level + 2, h0), hi2 = ladder.value(level + 2, h0 + p);
+    out[1 + d] = (lo2 - hi2) * invP * invP - hi * invP;
+  }
+  return out;
+}
+
+BoxMoments boxMoments(const VanDerWaalsSlabLadder& ladder, int level, double h0,
+                      const std::array<double, kDirections>& rates, int d, bool withFirst) {
+  if (d == kDirections - 1) return lastDirection(ladder, level, h0, rates[d], withFirst);
+  BoxMoments out{};
   const double p = rates[d];
   // Rates are >= 0, so h0 is the segment's lower end. The nested closed forms compound their
   // cancellations, so this kernel keeps the strict switch p <= smoothLength(h0) (not the
