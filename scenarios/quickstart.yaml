@@ -26,7 +26,8 @@ compression:
   control: stress
   levels: {from: 1 kPa, to: 1 MPa, per_decade: 4}
   # A level ends as soon as it is at rest (SPEC 10); this is the safety net. On 2026-12-18
-  # the 562 kPa and 1 MPa levels came to rest after 28600 and 39300 steps; below ~100 kPa the
-  # gel still yields under the top wall's few contacts when the budget ends (docs/engine.md,
-  # "Relaxation"), and those levels say so.
+  # the 562 kPa and 1 MPa levels came to rest within it (after 18400 and 6800 steps; 28600
+  # and 39300 in a build that rounded differently); below ~100 kPa the gel still yields under
+  # the top wall's few contacts when the budget ends (docs/engine.md, "Relaxation"), and
+  # those levels say so.
   max_steps_per_level: 40000
