@@ -1,11 +1,15 @@
 // How stiffly an interaction resists the motion of the bodies it acts on, as the quasi-static
 // relaxation's block inertia scaling needs it (docs/engine.md, "Relaxation"). An interaction
 // pushes along `normal` with stiffness `normal` over a region centred on `point` whose extent
-// is `spread`; a sticking contact also resists sliding (`shear`) and rolling (`rolling`).
-// Relative to a body with centroid c this is the 6x6 stiffness (translation, rotation)
+// is `spread`; a contact also resists sliding (`shear`, at its own point `shearPoint`, one-sided
+// while it slips) and rolling below its cap (`rolling`), and any force turning round an edge
+// resists sliding past it (`geometric`). Relative to a body with centroid c this is the 6x6
+// stiffness (translation, rotation)
 //
-//   k_n J J^T + 3 k_n [0, 0; 0, [n]x S [n]x^T] + k_s sum_t J_t J_t^T + k_r [0, 0; 0, P_t],
-//   J = (n, (p - c) x n), J_t = (t, (p - c) x t) for the two tangents t, P_t = I - n n^T,
+//   k_n J J^T + 3 k_n [0, 0; 0, [n]x S [n]x^T] + k_g sum_t J_t J_t^T + k_s sum_t J'_t J'_t^T
+//     + k_r [0, 0; 0, P_t],
+//   J = (n, (p - c) x n), J_t = (t, (p - c) x t), J'_t = (t, (p_s - c) x t) for the two
+//   tangents t, P_t = I - n n^T,
 //
 // where the tilt term is what a normal stiffness spread uniformly over the region resists
 // when the body tips about p (3 S: the region's half-length squared along each direction,

@@ -30,7 +30,8 @@ void addStiffnessPatch(Mat6& K, const physics::StiffnessPatch& patch, const Vec3
                        const Vec3& load = Vec3::Zero(), double side = 1.0);
 
 // The patch of a wall contact: the wall's normal at the deepest vertex (where the overlap is
-// measured), spread over the penetrating vertices, with the shear spring while it sticks.
+// measured), spread over the penetrating vertices, with the shear spring (if the wall has
+// friction) at the penetration centroid, where it is loaded, and its slip direction.
 physics::StiffnessPatch wallPatch(const physics::WallContactForce& contact, const Vec3& normal,
                                   const physics::WallContactParams& params);
 

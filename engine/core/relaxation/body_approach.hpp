@@ -1,7 +1,7 @@
 // The approach limiter (approach_limiter.hpp) applied to one body of a step: the planes of the
 // walls within reach and of every evaluated pair, each with the landing compression that
-// carries the body's load on that contact's spring. Shared by the relaxations that limit
-// approaches instead of counting a contact's stiffness before it forms.
+// carries the body's load on that contact's spring. Used by the block and FIRE relaxations,
+// which limit approaches instead of counting a contact's stiffness before it forms.
 #pragma once
 
 #include <cstddef>
