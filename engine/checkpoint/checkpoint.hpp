@@ -33,7 +33,7 @@ inline constexpr std::string_view kMagic = "CLAYCKPT";
 // 2: the scaled mass is per axis (3 doubles per body instead of 1).
 // 4: a stiffness patch carries its shear spring's point, its slip direction and its
 //    geometric stiffness apart.
-inline constexpr std::uint32_t kFormatVersion = 4;
+inline constexpr std::uint32_t kFormatVersion = 5;
 inline constexpr std::size_t kHeaderBytes = 32;
 inline constexpr const char* kLatestName = "checkpoint.bin";
 inline constexpr const char* kPreviousName = "checkpoint.prev.bin";

@@ -161,6 +161,7 @@ bool isWord(const YAML::Node& node, std::string_view word) {
 
 bool positive(double x) { return x > 0; }
 bool nonNegative(double x) { return x >= 0; }
+bool unitInterval(double x) { return x >= 0 && x <= 1; }
 bool belowOne(double x) { return x >= 0 && x < 1; }  // [0, 1)
 bool upToOne(double x) { return x > 0 && x <= 1; }   // (0, 1]
 bool openUnit(double x) { return x > 0 && x < 1; }   // (0, 1)
@@ -505,8 +506,8 @@ void readCompression(const YAML::Node& node, CompressionConfig& compression,
   }
   diagnostics.checkKeys(
       node, "compression",
-      {"enabled", "control", "levels", "stress_tolerance", "servo_gain", "max_steps_per_level",
-       "strain_per_step", "final_strain", "record_strain", "final_stress"});
+      {"enabled", "control", "levels", "stress_tolerance", "servo_gain", "servo_integral_gain",
+       "max_steps_per_level", "strain_per_step", "final_strain", "record_strain", "final_stress"});
   if (!isMapOrAbsent(node)) return;
   SectionReader reader(node, "compression", diagnostics);
   reader.flag("enabled", compression.enabled);
@@ -521,6 +522,8 @@ void readCompression(const YAML::Node& node, CompressionConfig& compression,
                   positive, "must be > 0");
   reader.quantity("servo_gain", Dimension::Dimensionless, compression.servoGain, upToOne,
                   "must be in (0, 1]");
+  reader.quantity("servo_integral_gain", Dimension::Dimensionless, compression.servoIntegralGain,
+                  unitInterval, "must be in [0, 1]");
   reader.integer("max_steps_per_level", compression.maxStepsPerLevel, 1,
                  std::numeric_limits<long long>::max(), "100000");
   reader.quantity("strain_per_step", Dimension::Dimensionless, compression.strainPerStep, openUnit,
@@ -770,6 +773,7 @@ YAML::Node describeScenario(const ScenarioConfig& config) {
   compression["levels"] = levels;
   compression["stress_tolerance"] = shortest(c.stressTolerance);
   compression["servo_gain"] = shortest(c.servoGain);
+  compression["servo_integral_gain"] = shortest(c.servoIntegralGain);
   compression["max_steps_per_level"] = std::to_string(c.maxStepsPerLevel);
   compression["strain_per_step"] = shortest(c.strainPerStep);
   compression["final_strain"] = shortest(c.finalStrain);

@@ -135,6 +135,7 @@ struct CompressionConfig {
   double stressTolerance = 0.02;        // |<p_top> - target| / target at equilibrium, <p_top> the
                                         // mean over the last rest.check_every steps
   double servoGain = 0.5;               // fraction of the stress error corrected per step (docs)
+  double servoIntegralGain = 0.1;       // fraction of it added to the wall's follow rate per step
   long long maxStepsPerLevel = 100000;  // a level stops (and says so) after this many steps
   double strainPerStep = 2e-6;          // strain control: top-wall strain increment per step
   double finalStrain = 0.5;             // strain control: stop at this vertical strain

@@ -153,6 +153,7 @@ struct ProtocolState {
   double windowStress = 0;
   long long windowSteps = 0;
   double lastWindowStress = 0;  // the mean over the last complete window [MPa]
+  TopWallServoState servo;      // the top wall's follow rate (engine/protocol/top_wall_servo.hpp)
   std::string restFailed;       // the criteria the last check found unmet
   int levelsConverged = 0;
   std::vector<std::string> levelJson;  // summary.json entries of the finished levels
@@ -179,6 +180,7 @@ struct ProtocolState {
     out.f64(windowStress);
     out.i64(windowSteps);
     out.f64(lastWindowStress);
+    out.f64(servo.followRate);
     out.string(restFailed);
     out.i32(levelsConverged);
     out.u64(levelJson.size());
@@ -211,6 +213,8 @@ struct ProtocolState {
     windowStress = in.f64();
     windowSteps = in.i64();
     lastWindowStress = in.f64();
+    servo.followRate = in.f64();
+    if (!(servo.followRate >= 0)) in.fail("negative top-wall follow rate");
     restFailed = in.string();
     levelsConverged = in.i32();
     levelJson.assign(in.count(8), std::string());
@@ -656,12 +660,16 @@ void Run::compressionStress() {
   const int checkEvery = config_.rest.checkEvery;
   const double dm = config_.interaction.mechanicalGap;
   const double area = sim_->box().crossSection();
-  const TopWallServo servo{cc.servoGain, area, dm, config_.integrator.nearStepFraction * dm,
+  const TopWallServo servo{cc.servoGain,
+                           cc.servoIntegralGain,
+                           area,
+                           dm,
+                           config_.integrator.nearStepFraction * dm,
                            config_.integrator.freeStep};
   auto wallStep = [&](double target) {
     const StepStats& st = sim_->stats();
-    return topWallStep(servo, target, st.wallForce[Wall::Top] / area, st.topWallStiffness,
-                       st.topWallClearance);
+    return topWallStep(servo, state_.servo, target, st.wallForce[Wall::Top] / area,
+                       st.topWallStiffness, st.topWallClearance);
   };
   const Clock::time_point sessionStart = Clock::now();
   const long long firstStep = state_.compSteps;

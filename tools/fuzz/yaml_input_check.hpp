@@ -135,6 +135,7 @@ inline std::string compareScenarios(const engine::ScenarioConfig& a,
   c.same("compression.levels", ca.levels, cb.levels);
   c.same("compression.stress_tolerance", ca.stressTolerance, cb.stressTolerance);
   c.same("compression.servo_gain", ca.servoGain, cb.servoGain);
+  c.same("compression.servo_integral_gain", ca.servoIntegralGain, cb.servoIntegralGain);
   c.same("compression.max_steps_per_level", ca.maxStepsPerLevel, cb.maxStepsPerLevel);
   c.same("compression.strain_per_step", ca.strainPerStep, cb.strainPerStep);
   c.same("compression.final_strain", ca.finalStrain, cb.finalStrain);

@@ -44,6 +44,7 @@ compression:
   levels: [10 kPa, 100 kPa, 1 MPa]
   stress_tolerance: 0.01
   servo_gain: 0.25
+  servo_integral_gain: 0.05
   max_steps_per_level: 5000
   strain_per_step: 1e-5
   final_strain: 0.3

@@ -75,6 +75,7 @@ void expectSame(const ScenarioConfig& a, const ScenarioConfig& b) {
   EXPECT_EQ(a.compression.levels, b.compression.levels);
   EXPECT_EQ(a.compression.stressTolerance, b.compression.stressTolerance);
   EXPECT_EQ(a.compression.servoGain, b.compression.servoGain);
+  EXPECT_EQ(a.compression.servoIntegralGain, b.compression.servoIntegralGain);
   EXPECT_EQ(a.compression.maxStepsPerLevel, b.compression.maxStepsPerLevel);
   EXPECT_EQ(a.compression.strainPerStep, b.compression.strainPerStep);
   EXPECT_EQ(a.compression.finalStrain, b.compression.finalStrain);
@@ -269,6 +270,7 @@ TEST(ScenarioConfigFile, EverySectionInInternalUnits) {
   EXPECT_EQ(c.compression.levels[2], 1.0);
   EXPECT_EQ(c.compression.stressTolerance, 0.01);
   EXPECT_EQ(c.compression.servoGain, 0.25);
+  EXPECT_EQ(c.compression.servoIntegralGain, 0.05);
   EXPECT_EQ(c.compression.maxStepsPerLevel, 5000);
   EXPECT_EQ(c.compression.strainPerStep, 1e-5);
   EXPECT_EQ(c.compression.finalStrain, 0.3);
@@ -456,6 +458,18 @@ TEST_F(ScenarioFile, MoreRangeErrors) {
       "\"-1 kPa\" (expected a pressure, e.g. \"10 MPa\")\n"
       "s.yaml:7:24: output.log_interval: must be > 0, got \"0 s\" (expected a time, e.g. "
       "\"1 ns\")\n");
+}
+
+// The servo's integral gain may be 0 (PFC's proportional servo) but not outside [0, 1].
+TEST_F(ScenarioFile, ServoIntegralGainIsInTheUnitInterval) {
+  const std::optional<ScenarioConfig> zero = load("compression: {servo_integral_gain: 0}\n");
+  ASSERT_TRUE(zero.has_value()) << errors;
+  EXPECT_EQ(zero->compression.servoIntegralGain, 0.0);
+  EXPECT_FALSE(load("compression: {servo_integral_gain: 1.5}\n"));
+  EXPECT_EQ(errors,
+            "s.yaml:1:36: compression.servo_integral_gain: must be in [0, 1], got \"1.5\" "
+            "(expected a number, e.g. \"0.5\")\n");
+  EXPECT_FALSE(load("compression: {servo_integral_gain: -0.1}\n"));
 }
 
 TEST_F(ScenarioFile, FileThatIsNotAScenario) {
