@@ -161,10 +161,10 @@ bool isWord(const YAML::Node& node, std::string_view word) {
 
 bool positive(double x) { return x > 0; }
 bool nonNegative(double x) { return x >= 0; }
-bool unitInterval(double x) { return x >= 0 && x <= 1; }
-bool belowOne(double x) { return x >= 0 && x < 1; }  // [0, 1)
-bool upToOne(double x) { return x > 0 && x <= 1; }   // (0, 1]
-bool openUnit(double x) { return x > 0 && x < 1; }   // (0, 1)
+bool unitInterval(double x) { return x >= 0 && x <= 1; }  // [0, 1]
+bool belowOne(double x) { return x >= 0 && x < 1; }       // [0, 1)
+bool upToOne(double x) { return x > 0 && x <= 1; }        // (0, 1]
+bool openUnit(double x) { return x > 0 && x < 1; }        // (0, 1)
 
 // Readers with a range check on top of Diagnostics'. Each leaves `io` unchanged (the
 // default) when the key is absent or the value is rejected.

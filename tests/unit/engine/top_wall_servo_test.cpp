@@ -119,8 +119,7 @@ TEST(TopWallServo, TheFollowRateCarriesTheTargetOntoAYieldingBed) {
 
 // When the bed stops yielding the follow rate decays and the stress settles at the target,
 // without a growing oscillation, for the default and for half and twice it (SPEC 10's knob
-// range); the overshoot when the bed stops is bounded by a few times the follow rate's own
-// compression r k / A.
+// range), and the overshoot when the bed stops stays below twice the target.
 TEST(TopWallServo, WhenTheBedStopsTheServoSettlesAtTheTarget) {
   const double target = 1e-3, r = 0.005;
   for (const double gi : {0.05, 0.1, 0.2}) {
