@@ -148,7 +148,7 @@ PairCore evaluateCore(const PlacedPrism& platelet1, const PlacedPrism& platelet2
   // The van der Waals scheme that applies at this angle (SPEC 6: the cuboid when theta
   // exceeds the switch angle), whether or not the pair is within range.
   out.vdwCuboid = above(frame.theta, params.vdwSwitchAngle);
-  if (closest.distance <= params.cutoff) {
+  if (params.dlvoScale > 0 && closest.distance <= params.cutoff) {
     const geometry::ChordPieces pieces = geometry::chordPieces(frame.overlap);
     const bool exact = params.integration == Integration::Exact;
     const double facetShift = !frame.overlap.empty() && std::isfinite(smallAngleMin)
@@ -185,6 +185,12 @@ PairCore evaluateCore(const PlacedPrism& platelet1, const PlacedPrism& platelet2
             exact ? vanDerWaalsExact(frame, pieces, ladder, prism1.thickness(), facetShift)
                   : vanDerWaalsBands(frame, pieces, params.bands, ladder, prism1.thickness(),
                                      facetShift);
+      }
+    }
+    if (params.dlvoScale != 1.0) {
+      for (Wrench* part : {&out.doubleLayer, &out.vanDerWaals}) {
+        part->force *= params.dlvoScale;
+        part->moment *= params.dlvoScale;
       }
     }
   }

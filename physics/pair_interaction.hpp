@@ -46,6 +46,11 @@ struct InteractionParams {
   double parallelTolerance =
       0.5 * 0.017453292519943295;  // below this theta the contact uses the mid-plane
                                    // normal (and, with ClosestPoints, the centroid of I) [rad]
+  // Multiplies the double-layer and van der Waals wrenches (so also their stiffness), >= 0: a
+  // study knob for the colloidal force against the weight and the contact (issue "Reproduce the
+  // paper"), never a physical default. 0 switches both off: a mechanical-only bed, whose pairs
+  // within the cut-off are still evaluated for their distance but carry no colloidal force.
+  double dlvoScale = 1.0;
   // Mechanical contact: K_n from the modulus (or given directly), SPEC 8.
   double contactModulus = 10.0;   // E [MPa] (Table 1: 10 MPa)
   double normalStiffness = 0;     // K_n [pN/nm]; > 0 overrides the modulus (Fig. 9: 60 N/m)

@@ -24,3 +24,6 @@ add_test(NAME PairReference.SwitchAnglesExactly COMMAND /usr/bin/python3 ${CMAKE
 set_tests_properties(PairReference.SwitchAnglesExactly PROPERTIES TIMEOUT 300)
 add_test(NAME PlotRun.SyntheticCurve COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reference/test_plot_run.py ${PROJECT_SOURCE_DIR}/tools/plot/plot_run.py)
 set_tests_properties(PlotRun.SyntheticCurve PROPERTIES TIMEOUT 300)
+# SPEC 10's knob test: halving and doubling artificial parameters, skipping and resuming runs.
+add_test(NAME KnobSweep.SmallSweepEndToEnd COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reference/test_knob_sweep.py $<TARGET_FILE:claydem>)
+set_tests_properties(KnobSweep.SmallSweepEndToEnd PROPERTIES TIMEOUT 300)

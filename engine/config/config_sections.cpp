@@ -240,9 +240,10 @@ physics::MediumParams readMedium(const YAML::Node& node, const std::string& path
 physics::InteractionParams readInteraction(const YAML::Node& node, const std::string& path,
                                            Diagnostics& diagnostics) {
   physics::InteractionParams params;
-  diagnostics.checkKeys(node, path,
-                        {"integration", "bands", "cutoff", "mechanical_gap", "vdw_switch_angle",
-                         "skip_dl_above", "skip_vdw_between", "parallel_tolerance", "contact"});
+  diagnostics.checkKeys(
+      node, path,
+      {"integration", "bands", "cutoff", "mechanical_gap", "vdw_switch_angle", "skip_dl_above",
+       "skip_vdw_between", "parallel_tolerance", "dlvo_scale", "contact"});
   if (!isMapOrAbsent(node)) return params;
   SectionReader reader(node, path, diagnostics);
 
@@ -301,6 +302,7 @@ physics::InteractionParams readInteraction(const YAML::Node& node, const std::st
   }
 
   reader.acuteAngle("parallel_tolerance", params.parallelTolerance);
+  reader.positive("dlvo_scale", Dimension::Dimensionless, params.dlvoScale, false);
 
   const YAML::Node contact = findKey(node, "contact");
   const std::string contactPath = joinKeyPath(path, "contact");
@@ -365,6 +367,7 @@ YAML::Node describeInteraction(const physics::InteractionParams& params) {
     node["skip_vdw_between"] = range;
   }
   node["parallel_tolerance"] = angleText(params.parallelTolerance);
+  node["dlvo_scale"] = shortest(params.dlvoScale);
 
   YAML::Node contact(YAML::NodeType::Map);
   contact["modulus"] = quantityText(params.contactModulus, Dimension::Pressure, {{1.0, "MPa"}});

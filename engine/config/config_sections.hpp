@@ -11,6 +11,7 @@
 //   skip_dl_above: 10 deg            (absent or `never`: never skip)
 //   skip_vdw_between: [10 deg, 80 deg]  (absent or `never`: never skip)
 //   parallel_tolerance: 0.5 deg
+//   dlvo_scale: 1                    (a study knob; 0: no double layer, no van der Waals)
 //   contact:
 //     modulus: 10 MPa   normal_stiffness: 60 N/m (overrides modulus)   stiffness_ratio: 2
 //     friction: 0.5     rolling_friction: 0.15

@@ -104,6 +104,7 @@ inline std::string compareScenarios(const engine::ScenarioConfig& a,
   c.same("interaction.skip_vdw_between[0]", ia.skipVdwFrom, ib.skipVdwFrom);
   c.same("interaction.skip_vdw_between[1]", ia.skipVdwTo, ib.skipVdwTo);
   c.same("interaction.parallel_tolerance", ia.parallelTolerance, ib.parallelTolerance);
+  c.same("interaction.dlvo_scale", ia.dlvoScale, ib.dlvoScale);
   c.same("interaction.contact.modulus", ia.contactModulus, ib.contactModulus);
   c.same("interaction.contact.normal_stiffness", ia.normalStiffness, ib.normalStiffness);
   c.same("interaction.contact.stiffness_ratio", ia.stiffnessRatio, ib.stiffnessRatio);

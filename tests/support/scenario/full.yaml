@@ -19,6 +19,7 @@ medium:
   surface_potential: 50 mV
 interaction:
   integration: bands
+  dlvo_scale: 0.5
   contact:
     normal_stiffness: 60 N/m
 integrator:

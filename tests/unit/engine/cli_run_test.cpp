@@ -178,13 +178,14 @@ TEST(CliRunCompression, VoidRatioFallsWhileCoordinationAndFabricRise) {
   // A level at rest holds its target within the stress tolerance (2 %).
   for (std::size_t k = 0; k < c[0].size(); ++k)
     if (c[9][k] > 0) EXPECT_NEAR(c[0][k], c[8][k], 0.02 * c[8][k]) << "level " << k;
-  // The servo holds the load at 1 MPa (measured 1000.0 kPa; the level fails only by its largest
-  // step, 0.04 nm). Below, the top wall meets a gel that yields under its few contacts and
-  // the levels end at their budget short of the target (measured 0.08, 4.7 and 71.5 kPa at
-  // 1, 10 and 100 kPa, converged = 0): transients, not results. Until 2026-12-18 the 100 kPa
-  // level measured 99.97 kPa because the servo's approach overshot into the bed by up to d_m
-  // and crushed the gel (docs/engine.md, "Relaxation").
+  // The servo holds the load at 1 MPa, where the bed comes to rest (after 7150 steps,
+  // measured 2026-12-18 with the servo's follow rate). Below, the gel yields under the held
+  // load and the levels end at their budget (measured 0.71, 10.2 and 100.0 kPa at 1, 10 and
+  // 100 kPa, converged = 0): transients, not results. With 300000 steps per level the 10 and
+  // 100 kPa levels still creep (mean ratios 3e-4 and 2e-4): platelets held only by double-layer
+  // forces slide along each other's faces (docs/engine.md, "What still moves under load").
   EXPECT_NEAR(c[0].back(), c[8].back(), 0.02 * c[8].back());
+  EXPECT_EQ(c[9].back(), 1.0) << "the 1 MPa level is at rest";
   // Measured (docs/engine.md, "Contact points"): C_N 3.15 -> 4.05-4.4, I_F 0.42 ->
   // 0.56-0.67, e 6.1 -> 3.7-4.3; on 2026-12-18 C_N 4.15, I_F 0.68, e 3.62 at 1 MPa.
   EXPECT_GT(c[2].back(), c[2].front() + 0.1) << "C_N rises";
@@ -200,6 +201,30 @@ TEST(CliRunCompression, VoidRatioFallsWhileCoordinationAndFabricRise) {
   // points"). The largest per-body ratio is one platelet's, 5e-5 to 0.11 in those builds,
   // too erratic to test.
   EXPECT_LT(c[6].back(), 1e-3) << "mean unbalanced-force ratio";
+  fs::remove_all(dir);
+}
+
+// Without the colloidal forces a bed must settle as a jammed pile at rest (issue "Every
+// recorded state at rest", item 4): the mechanical floor every DLVO result is read against.
+// The 40 platelets of tests/support/run/no-attraction.yaml (dlvo_scale 0) settle in a centrifuge
+// (1e8 g; why, in that file) and meet SPEC 10's criteria within the budget (measured: after
+// 17350 of 60000 steps, e = 5.71, C_N = 3.8, every platelet supported); a hit-and-stick bed of
+// these platelets has C_N ~ 2 and e ~ 16, as has the same bed under 1 g, frozen by its scaled
+// masses.
+TEST(CliRunNoAttraction, ACentrifugedBedWithoutColloidalForcesRestsAsAJammedPile) {
+  const fs::path dir = freshDir("no_attraction");
+  ASSERT_EQ(runCli("run " + std::string(CLAYDEM_SOURCE_DIR) +
+                   "/tests/support/run/no-attraction.yaml --out " + dir.string()),
+            0);
+  EXPECT_NE(slurp(dir / "summary.json").find("\"sedimentation_at_rest\": true"), std::string::npos);
+  const auto c = columns(slurp(dir / "sedimentation.csv"),
+                         {"converged", "e_bed", "CN_contact", "mean_force_ratio", "unsupported"});
+  ASSERT_FALSE(c[0].empty());
+  EXPECT_EQ(c[0].back(), 1.0) << "the last record is the state at rest";
+  EXPECT_LT(c[1].back(), 8.0) << "a jammed pile, not a loose gel";
+  EXPECT_GT(c[2].back(), 3.0) << "mechanical contacts per platelet (pairs only)";
+  EXPECT_LT(c[3].back(), 1e-5);
+  EXPECT_EQ(c[4].back(), 0.0) << "nothing touches nothing";
   fs::remove_all(dir);
 }
 

@@ -41,6 +41,7 @@ void expectSameInteraction(const physics::InteractionParams& a,
   EXPECT_EQ(a.skipVdwFrom, b.skipVdwFrom);
   EXPECT_EQ(a.skipVdwTo, b.skipVdwTo);
   EXPECT_EQ(a.parallelTolerance, b.parallelTolerance);
+  EXPECT_EQ(a.dlvoScale, b.dlvoScale);
   EXPECT_EQ(a.contactModulus, b.contactModulus);
   EXPECT_EQ(a.normalStiffness, b.normalStiffness);
   EXPECT_EQ(a.stiffnessRatio, b.stiffnessRatio);
@@ -154,6 +155,7 @@ TEST(ConfigSections, DescriptionOfTheDefaults) {
             "skip_dl_above: never\n"
             "skip_vdw_between: never\n"
             "parallel_tolerance: 0.5 deg\n"
+            "dlvo_scale: 1\n"
             "contact:\n"
             "  modulus: 10 MPa\n"
             "  stiffness_ratio: 2\n"
@@ -192,6 +194,7 @@ TEST(ConfigSections, DescriptionReadsBackBitwiseForAwkwardValues) {
   interaction.skipVdwFrom = 12 * kDegree;
   interaction.skipVdwTo = 77 * kDegree;
   interaction.parallelTolerance = 0.0;
+  interaction.dlvoScale = 1.0 / 7.0;  // no short decimal form
   interaction.contactModulus = 12.5;
   interaction.normalStiffness = 6e4;
   interaction.stiffnessRatio = 1.75;

@@ -49,6 +49,7 @@ void expectSame(const ScenarioConfig& a, const ScenarioConfig& b) {
   EXPECT_EQ(a.interaction.skipVdwFrom, b.interaction.skipVdwFrom);
   EXPECT_EQ(a.interaction.skipVdwTo, b.interaction.skipVdwTo);
   EXPECT_EQ(a.interaction.parallelTolerance, b.interaction.parallelTolerance);
+  EXPECT_EQ(a.interaction.dlvoScale, b.interaction.dlvoScale);
   EXPECT_EQ(a.interaction.contactModulus, b.interaction.contactModulus);
   EXPECT_EQ(a.interaction.normalStiffness, b.interaction.normalStiffness);
   EXPECT_EQ(a.interaction.stiffnessRatio, b.interaction.stiffnessRatio);
@@ -245,6 +246,7 @@ TEST(ScenarioConfigFile, EverySectionInInternalUnits) {
   EXPECT_EQ(c.interaction.integration, physics::Integration::Bands);
   EXPECT_DOUBLE_EQ(c.interaction.normalStiffness, 6e4);  // pN/nm
   EXPECT_EQ(c.interaction.cutoff, 10.0);
+  EXPECT_EQ(c.interaction.dlvoScale, 0.5);
 
   EXPECT_EQ(c.integrator.mode, IntegratorMode::Dynamic);
   EXPECT_EQ(c.integrator.localDamping, 0.0);
@@ -470,6 +472,17 @@ TEST_F(ScenarioFile, ServoIntegralGainIsInTheUnitInterval) {
             "s.yaml:1:36: compression.servo_integral_gain: must be in [0, 1], got \"1.5\" "
             "(expected a number, e.g. \"0.5\")\n");
   EXPECT_FALSE(load("compression: {servo_integral_gain: -0.1}\n"));
+}
+
+// dlvo_scale: 0 switches the colloidal forces off (a mechanical-only bed); it cannot be negative.
+TEST_F(ScenarioFile, DlvoScaleIsANonNegativeNumber) {
+  const std::optional<ScenarioConfig> off = load("interaction: {dlvo_scale: 0}\n");
+  ASSERT_TRUE(off.has_value()) << errors;
+  EXPECT_EQ(off->interaction.dlvoScale, 0.0);
+  EXPECT_EQ(load("medium: {}\n")->interaction.dlvoScale, 1.0);
+  EXPECT_FALSE(load("interaction: {dlvo_scale: -1}\n"));
+  EXPECT_NE(errors.find("s.yaml:1:27: interaction.dlvo_scale: must be >= 0"), std::string::npos)
+      << errors;
 }
 
 TEST_F(ScenarioFile, FileThatIsNotAScenario) {

@@ -4,8 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <random>
+#include <vector>
 
 #include "engine/pair_sweep.hpp"
 #include "geometry/bullet_hull.hpp"
@@ -174,6 +177,129 @@ TEST(PairInteraction, LargeAnglesUseTheCuboidAndSkipOptionsApply) {
                                    pose2, medium, params);
   EXPECT_GT(kept.vanDerWaals.force.norm(), 0);
   EXPECT_GT(kept.doubleLayer.force.norm(), 0);
+}
+
+// The edge-to-face cuboid is anchored at platelet 1's lowest vertex E (SPEC 6). For an edge
+// of its polygon lying parallel to platelet 2's face (theta = 90 deg, the spin that puts an
+// edge at the bottom) a turn of 1e-9 rad in the platelet's own plane moves E from one end of
+// that edge to the other, and the cuboid is described from its other corner
+// (docs/engine.md, "What the measurements showed", 5b). The whole wrench, force and moment
+// about each centroid, must not jump with it: the change across the switch is of the order
+// of the geometric change (the edge's ends move by 1e-9 rad times their distance from the
+// centroid, ~4e-7 nm against a gap of 2 nm).
+TEST(PairInteraction, CuboidAnchorJumpLeavesTheWrenchContinuous) {
+  const PairSetup s;
+  const Medium medium(MediumParams::paperTable1(0.16));
+  const Pose pose2 = engine::platelet2Pose(s.p2);
+  const double theta = 90 * kDeg;
+  // Body x becomes world -z under Ry(90 deg): the lowest vertex is the one of largest x after
+  // the spin. The spin at which the two largest are equal puts an edge at the bottom.
+  auto topTwo = [&](double spin) {
+    std::vector<double> x;
+    for (const Vec2& v : s.p1.polygon().vertices())
+      x.push_back(std::cos(spin) * v.x() - std::sin(spin) * v.y());
+    std::sort(x.begin(), x.end(), std::greater<>());
+    return std::pair{x[0], x[1]};
+  };
+  auto lowestIndex = [&](double spin) {
+    int best = 0;
+    double bestX = -1e300;
+    for (int k = 0; k < s.p1.polygon().size(); ++k) {
+      const Vec2& v = s.p1.polygon().vertices()[static_cast<std::size_t>(k)];
+      const double x = std::cos(spin) * v.x() - std::sin(spin) * v.y();
+      if (x > bestX) {
+        bestX = x;
+        best = k;
+      }
+    }
+    return best;
+  };
+  // Bracket a change of the lowest vertex and bisect to the spin where the two tie.
+  double lo = 0, hi = 0;
+  for (double spin = 0; spin < 2 * M_PI; spin += 0.01) {
+    if (lowestIndex(spin) != lowestIndex(spin + 0.01)) {
+      lo = spin;
+      hi = spin + 0.01;
+      break;
+    }
+  }
+  ASSERT_LT(lo, hi);
+  const int before = lowestIndex(lo);
+  for (int it = 0; it < 200 && hi - lo > 1e-15; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (lowestIndex(mid) == before ? lo : hi) = mid;
+  }
+  const double tie = 0.5 * (lo + hi);
+  const auto [first, second] = topTwo(tie);
+  ASSERT_NEAR(first, second, 1e-6);
+  const double eps = 1e-9;
+  ASSERT_NE(lowestIndex(tie - eps), lowestIndex(tie + eps)) << "E jumps across the tie";
+
+  InteractionParams params;
+  params.normalStiffness = 6e5;
+  const Pose a = engine::platelet1Pose(s.p1, theta, tie - eps, Vec2(30, 20), 2.0);
+  const Pose b = engine::platelet1Pose(s.p1, theta, tie + eps, Vec2(30, 20), 2.0);
+  const PairForces fa = evaluate(s, a, pose2, medium, params);
+  const PairForces fb = evaluate(s, b, pose2, medium, params);
+  ASSERT_TRUE(fa.vdwCuboid && fb.vdwCuboid);
+  ASSERT_GT(fa.vanDerWaals.force.norm(), 0);
+  // The same step of 2e-9 rad on one side of the switch, for the size of the geometric change.
+  const Pose c = engine::platelet1Pose(s.p1, theta, tie - 3 * eps, Vec2(30, 20), 2.0);
+  const PairForces fc = evaluate(s, c, pose2, medium, params);
+  const double scale = fa.force1.norm();
+  const double lever = scale * s.p1.boundingRadius();
+  // Measured: force 1.6e-13 of itself, torque 6.2e-8 of |F| R_b across the switch.
+  EXPECT_LT((fa.force1 - fb.force1).norm(), 3 * (fa.force1 - fc.force1).norm() + 1e-12 * scale);
+  EXPECT_LT((fa.torque1 - fb.torque1).norm(), 3 * (fa.torque1 - fc.torque1).norm() + 1e-12 * lever);
+  EXPECT_LT((fa.torque2 - fb.torque2).norm(), 3 * (fa.torque2 - fc.torque2).norm() + 1e-12 * lever);
+  EXPECT_LT((fa.torque1 - fb.torque1).norm(), 1e-6 * lever);
+}
+
+// interaction.dlvo_scale multiplies the double layer and van der Waals exactly (both the small-
+// and the large-angle schemes), and with them the step's stiffness estimate; the mechanical
+// contact is untouched; 0 leaves only the contact (a mechanical-only bed).
+TEST(PairInteraction, DlvoScaleMultipliesTheColloidalPartsAndNothingElse) {
+  const PairSetup s;
+  const Medium medium(MediumParams::paperTable1(0.16));
+  const Pose pose2 = engine::platelet2Pose(s.p2);
+  for (const double theta : {3 * kDeg, 80 * kDeg}) {
+    for (const double gap : {0.5, 2.0}) {  // in contact, and 1.1 nm beyond d_m
+      const Pose pose1 = engine::platelet1Pose(s.p1, theta, 0.3, Vec2(60, -40), gap);
+      const geometry::ClosestPoints cp = geometry::closestPoints(s.h1, pose1, s.h2, pose2);
+      ASSERT_TRUE(cp.valid);
+      auto step = [&](double scale) {
+        InteractionParams params;
+        params.normalStiffness = 6e5;
+        params.dlvoScale = scale;
+        ContactHistory history;
+        return evaluatePairStep({&s.p1, pose1}, {&s.p2, pose2}, cp, medium, params,
+                                pairContactParams(params, s.p1, s.p2), PairMotion{}, history);
+      };
+      const PairStepForces one = step(1.0), scaled = step(0.25), none = step(0.0);
+      const std::string where =
+          "theta " + std::to_string(theta / kDeg) + ", gap " + std::to_string(gap);
+      ASSERT_GT(one.doubleLayer.force.norm() + one.vanDerWaals.force.norm(), 0) << where;
+      for (const auto& [part, partOne] : {std::pair{&scaled.doubleLayer, &one.doubleLayer},
+                                          std::pair{&scaled.vanDerWaals, &one.vanDerWaals}}) {
+        EXPECT_LE((part->force - 0.25 * partOne->force).norm(), 1e-15 * partOne->force.norm())
+            << where;
+        EXPECT_LE((part->moment - 0.25 * partOne->moment).norm(),
+                  1e-15 * partOne->moment.norm() + 1e-300)
+            << where;
+      }
+      EXPECT_EQ(none.doubleLayer.force.norm() + none.vanDerWaals.force.norm(), 0.0) << where;
+      EXPECT_EQ(none.mechanical.force, one.mechanical.force) << where;
+      EXPECT_EQ(scaled.mechanical.force, one.mechanical.force) << where;
+      expectMomentumBalance(scaled, pose1, pose2);
+      if (cp.distance >= 0.9) {  // not in contact: the stiffness is the colloids' alone
+        EXPECT_NEAR(scaled.stiffness, 0.25 * one.stiffness, 1e-12 * one.stiffness) << where;
+        EXPECT_EQ(none.stiffness, 0.0) << where;
+        EXPECT_FALSE(none.interacting) << where;
+      } else {
+        EXPECT_TRUE(none.contact && none.interacting) << where;
+      }
+    }
+  }
 }
 
 }  // namespace
