@@ -15,13 +15,17 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <initializer_list>
 #include <limits>
+#include <sstream>
 #include <string_view>
 #include <utility>
 
 #include "engine/config/config_sections.hpp"
+#include "engine/output/state_files.hpp"
+#include "geometry/templates.hpp"
 
 namespace claydem::engine {
 namespace {
@@ -354,9 +358,9 @@ void readPlatelets(const YAML::Node& node, PlateletsConfig& platelets, Diagnosti
 }
 
 void readBox(const YAML::Node& node, BoxConfig& box, Diagnostics& diagnostics) {
-  diagnostics.checkKeys(
-      node, "box",
-      {"initial_void_ratio", "lateral_size", "seed", "min_initial_gap", "wall_friction"});
+  diagnostics.checkKeys(node, "box",
+                        {"initial_void_ratio", "lateral_size", "seed", "min_initial_gap",
+                         "wall_friction", "initial_state"});
   if (!isMapOrAbsent(node)) return;
   SectionReader reader(node, "box", diagnostics);
   reader.quantity("initial_void_ratio", Dimension::Dimensionless, box.initialVoidRatio, positive,
@@ -367,6 +371,75 @@ void readBox(const YAML::Node& node, BoxConfig& box, Diagnostics& diagnostics) {
                   "must be >= 0");
   reader.quantity("wall_friction", Dimension::Dimensionless, box.wallFriction, nonNegative,
                   "must be >= 0");
+}
+
+// box.initial_state: a state file of SPEC 12 to start from, checked here so that a bad one is
+// refused with the key's file:line before anything is written. A relative path is relative to
+// the scenario file's folder; the resolved scenario keeps the absolute one.
+void readInitialState(const YAML::Node& platelets, const YAML::Node& box,
+                      const std::string& scenarioPath, ScenarioConfig& config,
+                      Diagnostics& diagnostics) {
+  const YAML::Node node = findKey(box, "initial_state");
+  if (!node.IsDefined() || isWord(node, kNone)) return;
+  const std::string key = "box.initial_state";
+  const std::string expected =
+      "none, or a state file of a run, e.g. \"run/states/sedimentation.csv\"";
+  if (!node.IsScalar() || node.Scalar().empty()) {
+    diagnostics.rejectNode(node, key, "must be a file name", expected);
+    return;
+  }
+  namespace fs = std::filesystem;
+  fs::path file(node.Scalar());
+  if (file.is_relative()) file = fs::path(scenarioPath).parent_path() / file;
+  std::error_code ec;
+  const fs::path absolute = fs::absolute(file, ec);
+  file = (ec ? file : absolute).lexically_normal();
+  const Result<Configuration> state = readStateFile(file.string());
+  if (!state) {
+    diagnostics.add(node, key, state.error(), expected);
+    return;
+  }
+  const std::vector<geometry::Prism> templates = plateletTemplates(config.platelets);
+  const std::vector<int>& ids = state.value().templateIds;
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    if (static_cast<std::size_t>(ids[k]) >= templates.size()) {
+      diagnostics.add(node, key,
+                      file.string() + ": platelet " + std::to_string(k) + " has template " +
+                          std::to_string(ids[k]) + ", but the scenario has " +
+                          std::to_string(templates.size()) + " templates",
+                      expected);
+      return;
+    }
+  }
+  // A run writes templates.json beside its states/ folder: the state's templates must be the
+  // scenario's (the same platelets.area_um2 and thickness), or its platelets change shape.
+  for (const fs::path& json : {file.parent_path() / "templates.json",
+                               file.parent_path().parent_path() / "templates.json"}) {
+    std::ifstream in(json, std::ios::binary);
+    if (!in) continue;
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (text.str() != templatesJson(templates)) {
+      diagnostics.add(node, key,
+                      "the state's run has other templates (" + json.string() +
+                          ") than this scenario: give platelets.area_um2 and "
+                          "platelets.thickness as in that run",
+                      expected);
+      return;
+    }
+    break;
+  }
+  const int count = static_cast<int>(ids.size());
+  const YAML::Node given = findKey(platelets, "count");
+  if (given.IsDefined() && config.platelets.count != count) {
+    diagnostics.rejectNode(
+        given, "platelets.count",
+        "must be the " + std::to_string(count) + " platelets of box.initial_state " + file.string(),
+        "that count, or no count");
+    return;
+  }
+  config.platelets.count = count;
+  config.box.initialState = file.string();
 }
 
 void readIntegrator(const YAML::Node& node, IntegratorConfig& integrator,
@@ -409,9 +482,10 @@ void readRest(const YAML::Node& node, RestConfig& rest, Diagnostics& diagnostics
 
 void readSedimentation(const YAML::Node& node, SedimentationConfig& sedimentation,
                        Diagnostics& diagnostics) {
-  diagnostics.checkKeys(node, "sedimentation", {"max_steps", "record_every"});
+  diagnostics.checkKeys(node, "sedimentation", {"enabled", "max_steps", "record_every"});
   if (!isMapOrAbsent(node)) return;
   SectionReader reader(node, "sedimentation", diagnostics);
+  reader.flag("enabled", sedimentation.enabled);
   const long long kMaxLong = std::numeric_limits<long long>::max();
   const long long kMaxInt = std::numeric_limits<int>::max();
   reader.integer("max_steps", sedimentation.maxSteps, 1, kMaxLong, "400000");
@@ -690,9 +764,20 @@ std::optional<ScenarioConfig> loadScenarioConfig(const std::string& path,
   readOutput(findKey(root, "output"), config.output, diagnostics);
   readCheckpoint(findKey(root, "checkpoint"), config.checkpoint, diagnostics);
   readGuards(findKey(root, "guards"), config.guards, diagnostics);
+  // After platelets: the state is checked against the scenario's templates and count.
+  if (diagnostics.items().size() == errorsBefore) {
+    readInitialState(findKey(root, "platelets"), findKey(root, "box"), path, config, diagnostics);
+  }
 
   if (diagnostics.items().size() != errorsBefore) return std::nullopt;
   return config;
+}
+
+std::vector<geometry::Prism> plateletTemplates(const PlateletsConfig& platelets) {
+  geometry::TemplateSpec spec;
+  spec.area = platelets.area;
+  spec.thickness = platelets.thickness;
+  return geometry::paperTemplates(spec);
 }
 
 YAML::Node describeScenario(const ScenarioConfig& config) {
@@ -726,6 +811,7 @@ YAML::Node describeScenario(const ScenarioConfig& config) {
   box["seed"] = std::to_string(b.seed);
   box["min_initial_gap"] = lengthText(b.minInitialGap);
   box["wall_friction"] = shortest(b.wallFriction);
+  box["initial_state"] = b.initialState.empty() ? std::string(kNone) : b.initialState;
   root["box"] = box;
 
   root["medium"] = describeMedium(config.medium);
@@ -760,6 +846,7 @@ YAML::Node describeScenario(const ScenarioConfig& config) {
 
   const SedimentationConfig& s = config.sedimentation;
   YAML::Node sedimentation(YAML::NodeType::Map);
+  sedimentation["enabled"] = s.enabled;
   sedimentation["max_steps"] = std::to_string(s.maxSteps);
   sedimentation["record_every"] = std::to_string(s.recordEvery);
   root["sedimentation"] = sedimentation;

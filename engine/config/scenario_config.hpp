@@ -10,7 +10,8 @@
 //                 thickness: 40 nm, buoyant_density: 1650 kg/m^3,
 //                 inertial_density: 1650 kg/m^3}
 // box:           {initial_void_ratio: 21.0, lateral_size: auto | "2.4 um", seed: 1,
-//                 min_initial_gap: 20 nm, wall_friction: 0}
+//                 min_initial_gap: 20 nm, wall_friction: 0,
+//                 initial_state: none | run/states/sedimentation.csv}
 // medium, interaction: as for `claydem pair` (engine/config/config_sections.hpp)
 // integrator:    {mode: quasi_static | dynamic, relaxation: capped | block | fire |
 //                 density_scaling, local_damping: 0.7, time_step: auto | "5 us", skin: 20 nm,
@@ -18,7 +19,7 @@
 //                 stiffness_safety: 2.0, soft_mode_floor: 0}
 // rest:          {mean_force_ratio: 1e-5, max_force_ratio: 1e-3, max_step: 1e-3 nm,
 //                 check_every: 50}                      (SPEC 10, revised 2026-12-18)
-// sedimentation: {max_steps: 400000, record_every: 2000}
+// sedimentation: {enabled: true, max_steps: 400000, record_every: 2000}
 // compression:   none, or {enabled: true, control: stress | strain,
 //                 levels: {from: 1 kPa, to: 10 MPa, per_decade: 4} or a list of pressures,
 //                 stress_tolerance: 0.02, servo_gain: 0.5, max_steps_per_level: 100000,
@@ -39,6 +40,7 @@
 
 #include "engine/config/yaml_diagnostics.hpp"
 #include "engine/core/guards.hpp"
+#include "geometry/prism.hpp"
 #include "physics/medium.hpp"
 #include "physics/pair_interaction.hpp"
 #include "physics/units.hpp"
@@ -62,6 +64,12 @@ struct BoxConfig {
   unsigned long long seed = 1;     // random generator seed for positions, orientations, templates
   double minInitialGap = 20.0;     // smallest solid-solid and solid-wall gap at generation [nm]
   double wallFriction = 0.0;       // platelet-wall Coulomb friction (SPEC 9: 0, lubricated)
+  // A state file of SPEC 12 (states/NAME.csv of a run) to start from instead of a generated
+  // cloud: its platelets, orientations and walls. Empty: generate. Stored as an absolute path
+  // (a relative one is relative to the scenario file's folder); checked when the scenario is
+  // loaded (readable, well formed, template ids and templates.json matching the scenario's
+  // templates, platelets.count equal to its rows). The generation keys above are then unused.
+  std::string initialState;
 };
 
 enum class IntegratorMode { QuasiStatic, Dynamic };
@@ -114,6 +122,8 @@ struct RestConfig {
 struct SedimentationConfig {
   long long maxSteps = 400000;  // the stage stops (and says so) after this many steps
   int recordEvery = 2000;       // steps between rows of sedimentation.csv
+  bool enabled = true;          // false: no sedimentation step (with box.initial_state); the
+                                // stage's record is the initial state, marked not at rest
 };
 
 enum class CompressionControl { Stress, Strain };
@@ -160,6 +170,9 @@ struct CheckpointConfig {
   long long everySteps = 10000;  // steps between periodic checkpoints; 0: no step trigger
   double everyWallTime = 600.0;  // wall-clock seconds (SI) between them; 0: no time trigger
 };
+
+// The nine templates of paper 2.4 (SPEC 2) at the configured area and thickness.
+std::vector<geometry::Prism> plateletTemplates(const PlateletsConfig& platelets);
 
 struct ScenarioConfig {
   std::string sourceFile;

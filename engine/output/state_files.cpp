@@ -6,6 +6,10 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string_view>
 #include <system_error>
@@ -396,6 +400,27 @@ std::string paraviewCollection(const std::vector<PvdEntry>& entries) {
   }
   out += "</Collection>\n</VTKFile>\n";
   return out;
+}
+
+}  // namespace claydem::engine
+
+namespace claydem::engine {
+
+Result<Configuration> readStateFile(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))  // not a device or a folder (/dev/zero)
+    return Result<Configuration>::failure(path + ": not a readable file");
+  // A state of 1e6 platelets is ~150 MB; a larger "file" is not a state (/proc/kcore).
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec || size > (std::uintmax_t{1} << 30))
+    return Result<Configuration>::failure(path + ": not a state file (larger than 1 GiB)");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Result<Configuration>::failure(path + ": cannot read the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  Result<Configuration> parsed = parseStateCsv(text.str());
+  if (!parsed) return Result<Configuration>::failure(path + ": " + parsed.error());
+  return parsed;
 }
 
 }  // namespace claydem::engine

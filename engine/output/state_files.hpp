@@ -33,6 +33,9 @@ std::string stateCsv(const Configuration& config);
 // upper > lower and quaternions of norm 1 to within 1e-6 (kept as read, not normalised).
 // Errors read "state CSV line N: message" with N 1-based.
 Result<Configuration> parseStateCsv(const std::string& text);
+// Reads and parses a state file; errors read "PATH: cannot read the file" or
+// "PATH: state CSV line N: message".
+Result<Configuration> readStateFile(const std::string& path);
 
 // The platelets as polyhedra in VTK's XML PolyData format (.vtp, ASCII): every face of every
 // prism as a polygon, cell data "platelet" (id), "template" and "inclination_deg"; lengths in

@@ -312,13 +312,7 @@ class Run {
   bool writtenIsSnapshot_ = false;
 };
 
-std::vector<geometry::Prism> Run::templates() const {
-  // The nine templates of paper 2.4 at the configured area and thickness.
-  geometry::TemplateSpec spec;
-  spec.area = config_.platelets.area;
-  spec.thickness = config_.platelets.thickness;
-  return geometry::paperTemplates(spec);
-}
+std::vector<geometry::Prism> Run::templates() const { return plateletTemplates(config_.platelets); }
 
 void Run::makeSimulation(Configuration initial, const std::vector<geometry::Prism>& templates) {
   sim_ = std::make_unique<Simulation>(templates, std::move(initial), simulationParams(config_));
@@ -327,14 +321,21 @@ void Run::makeSimulation(Configuration initial, const std::vector<geometry::Pris
 
 void Run::startFresh() {
   const std::vector<geometry::Prism> prisms = templates();
-  GenerationParams gen;
-  gen.count = config_.platelets.count;
-  gen.voidRatio = config_.box.initialVoidRatio;
-  gen.lateralSize = config_.box.lateralSize;
-  gen.seed = config_.box.seed;
-  gen.minGap = config_.box.minInitialGap;
-  Result<Configuration> cloud = generateAssembly(prisms, gen);
-  if (!cloud) throw std::runtime_error("generation: " + cloud.error());
+  Result<Configuration> cloud = Result<Configuration>::failure("");
+  if (!config_.box.initialState.empty()) {
+    // A state of SPEC 12 (checked when the scenario was loaded): its platelets and walls.
+    cloud = readStateFile(config_.box.initialState);
+    if (!cloud) throw std::runtime_error("box.initial_state: " + cloud.error());
+  } else {
+    GenerationParams gen;
+    gen.count = config_.platelets.count;
+    gen.voidRatio = config_.box.initialVoidRatio;
+    gen.lateralSize = config_.box.lateralSize;
+    gen.seed = config_.box.seed;
+    gen.minGap = config_.box.minInitialGap;
+    cloud = generateAssembly(prisms, gen);
+    if (!cloud) throw std::runtime_error("generation: " + cloud.error());
+  }
 
   ensureDirectory(dir_);
   // A fresh run in a folder that held another one (--force): its checkpoints and summary
@@ -598,6 +599,11 @@ void Run::sedimentation() {
   const int checkEvery = config_.rest.checkEvery;
   const Clock::time_point sessionStart = Clock::now();
   const long long firstStep = state_.sedSteps;
+  if (!sc.enabled && !state_.sedimentationDone) {
+    // No step at all: the stage's record is the initial state, not checked for rest.
+    state_.sedimentationDone = true;
+    state_.restFailed = "not run (sedimentation.enabled: false)";
+  }
   while (!state_.sedimentationDone) {
     if (state_.sedSteps >= sc.maxSteps) {
       state_.sedimentationDone = true;
@@ -639,7 +645,9 @@ void Run::sedimentation() {
   std::ostringstream msg;
   msg << "sedimentation "
       << (state_.settled ? "at rest"
-                         : "stopped at max_steps, NOT at rest (" + state_.restFailed + ")")
+          : sc.enabled
+              ? "stopped at max_steps, NOT at rest (" + state_.restFailed + ")"
+              : std::string("skipped (sedimentation.enabled: false), NOT checked for rest"))
       << " after " << state_.sedSteps << " steps (" << sedWall()
       << " s): e of the bed = " << settled.bedVoidRatio << ", C_N = " << settled.coordination.cn
       << ", mean ratio " << settled.meanForceRatio << ", max ratio " << settled.maxForceRatio

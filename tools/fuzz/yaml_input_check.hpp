@@ -86,6 +86,7 @@ inline std::string compareScenarios(const engine::ScenarioConfig& a,
   c.same("box.seed", a.box.seed, b.box.seed);
   c.same("box.min_initial_gap", a.box.minInitialGap, b.box.minInitialGap);
   c.same("box.wall_friction", a.box.wallFriction, b.box.wallFriction);
+  c.same("box.initial_state", a.box.initialState, b.box.initialState);
   c.same("medium.temperature", a.medium.temperature, b.medium.temperature);
   c.same("medium.concentration", a.medium.ionDensity, b.medium.ionDensity);
   c.same("medium.valence", a.medium.valence, b.medium.valence);
@@ -128,6 +129,7 @@ inline std::string compareScenarios(const engine::ScenarioConfig& a,
   c.same("rest.max_step", ra.maxStep, rb.maxStep);
   c.same("rest.check_every", ra.checkEvery, rb.checkEvery);
   const engine::SedimentationConfig &sa = a.sedimentation, &sb = b.sedimentation;
+  c.same("sedimentation.enabled", sa.enabled, sb.enabled);
   c.same("sedimentation.max_steps", sa.maxSteps, sb.maxSteps);
   c.same("sedimentation.record_every", sa.recordEvery, sb.recordEvery);
   const engine::CompressionConfig &ca = a.compression, &cb = b.compression;

@@ -228,6 +228,39 @@ TEST(CliRunNoAttraction, ACentrifugedBedWithoutColloidalForcesRestsAsAJammedPile
   fs::remove_all(dir);
 }
 
+// box.initial_state starts a run from another run's state (issue "Every recorded state at
+// rest": "start from states"), and sedimentation.enabled: false goes straight to the load:
+// the run's initial state is the file, bit for bit, and its sedimentation record says it
+// was not run.
+TEST(CliRunInitialState, ARunStartsFromAnotherRunsStateWithoutSedimentation) {
+  const fs::path source = freshDir("state_source");
+  const fs::path dir = freshDir("from_state");
+  ASSERT_EQ(runCli("run " + kScenario + " --out " + source.string()), 0);
+  const fs::path scenario =
+      fs::temp_directory_path() / ("claydem_from_state_" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(scenario) << "scenario: {name: from-state}\n"
+                             "box: {initial_state: "
+                          << (source / "states" / "sedimentation.csv").string()
+                          << "}\n"
+                             "medium: {concentration: 0.16 mol/L}\n"
+                             "sedimentation: {enabled: false}\n"
+                             "compression: {levels: [1 kPa], max_steps_per_level: 200}\n"
+                             "output: {paraview: false}\n";
+  ASSERT_EQ(runCli("run " + scenario.string() + " --out " + dir.string()), 0);
+  EXPECT_EQ(slurp(dir / "states" / "initial.csv"), slurp(source / "states" / "sedimentation.csv"));
+  const std::string summary = slurp(dir / "summary.json");
+  EXPECT_NE(summary.find("\"sedimentation_steps\": 0,"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("not run (sedimentation.enabled: false)"), std::string::npos);
+  EXPECT_NE(slurp(dir / "resolved.yaml").find("initial_state: " + source.string()),
+            std::string::npos);
+  const auto c = columns(slurp(dir / "sedimentation.csv"), {"converged", "steps"});
+  ASSERT_EQ(c[0].size(), 2u);  // the initial state and the (skipped) stage's record
+  EXPECT_EQ(c[0].back(), 0.0);
+  fs::remove_all(source);
+  fs::remove_all(dir);
+  fs::remove(scenario);
+}
+
 TEST(CliRunInput, BadInputAndOccupiedFolderAreRefused) {
   const fs::path dir = freshDir("bad");
   const fs::path bad =

@@ -12,6 +12,7 @@
 #include <fstream>
 
 #include "engine/config/config_sections.hpp"
+#include "engine/output/state_files.hpp"
 #include "physics/units.hpp"
 
 namespace claydem::engine {
@@ -32,6 +33,7 @@ void expectSame(const ScenarioConfig& a, const ScenarioConfig& b) {
   EXPECT_EQ(a.box.seed, b.box.seed);
   EXPECT_EQ(a.box.minInitialGap, b.box.minInitialGap);
   EXPECT_EQ(a.box.wallFriction, b.box.wallFriction);
+  EXPECT_EQ(a.box.initialState, b.box.initialState);
 
   EXPECT_EQ(a.medium.temperature, b.medium.temperature);
   EXPECT_EQ(a.medium.ionDensity, b.medium.ionDensity);
@@ -70,6 +72,7 @@ void expectSame(const ScenarioConfig& a, const ScenarioConfig& b) {
   EXPECT_EQ(a.rest.maxForceRatio, b.rest.maxForceRatio);
   EXPECT_EQ(a.rest.maxStep, b.rest.maxStep);
   EXPECT_EQ(a.rest.checkEvery, b.rest.checkEvery);
+  EXPECT_EQ(a.sedimentation.enabled, b.sedimentation.enabled);
   EXPECT_EQ(a.sedimentation.maxSteps, b.sedimentation.maxSteps);
   EXPECT_EQ(a.sedimentation.recordEvery, b.sedimentation.recordEvery);
   EXPECT_EQ(a.compression.control, b.compression.control);
@@ -485,6 +488,61 @@ TEST_F(ScenarioFile, DlvoScaleIsANonNegativeNumber) {
       << errors;
 }
 
+// box.initial_state: a state file of SPEC 12, relative to the scenario's folder, checked on
+// loading; the count follows it and the resolved scenario keeps the absolute path.
+TEST_F(ScenarioFile, InitialStateIsCheckedWhenTheScenarioIsLoaded) {
+  Configuration state;
+  state.box.lower = Vec3::Zero();
+  state.box.upper = Vec3(2500, 2500, 3000);
+  for (int k = 0; k < 3; ++k) {
+    state.templateIds.push_back(k);
+    state.positions.push_back(Vec3(500 + 700 * k, 1000, 300));
+    state.orientations.push_back(Quat::Identity());
+  }
+  std::filesystem::create_directories(folder_ / "run" / "states");
+  write("run/states/s.csv", stateCsv(state));
+
+  const std::optional<ScenarioConfig> ok =
+      load("box: {initial_state: run/states/s.csv}\nsedimentation: {enabled: false}\n");
+  ASSERT_TRUE(ok.has_value()) << errors;
+  EXPECT_EQ(ok->platelets.count, 3);
+  EXPECT_EQ(ok->box.initialState, (folder_ / "run" / "states" / "s.csv").string());
+  EXPECT_FALSE(ok->sedimentation.enabled);
+  const ScenarioConfig back = roundTrip(*ok);
+  EXPECT_EQ(back.box.initialState, ok->box.initialState);
+  EXPECT_EQ(back.platelets.count, 3);
+  EXPECT_TRUE(load("box: {initial_state: none}\n")->box.initialState.empty());
+
+  EXPECT_FALSE(load("platelets: {count: 4}\nbox: {initial_state: run/states/s.csv}\n"));
+  EXPECT_NE(errors.find("s.yaml:1:20: platelets.count: must be the 3 platelets of "
+                        "box.initial_state "),
+            std::string::npos)
+      << errors;
+  EXPECT_FALSE(load("box: {initial_state: run/states/missing.csv}\n"));
+  EXPECT_NE(errors.find("s.yaml:1:22: box.initial_state: "), std::string::npos) << errors;
+  EXPECT_NE(errors.find("missing.csv: not a readable file"), std::string::npos) << errors;
+
+  // A malformed state names its line; a template the scenario does not have is refused.
+  write("run/states/bad.csv", "# box_m: 0 0 0 1e-6 1e-6 1e-6\nid,template\n");
+  EXPECT_FALSE(load("box: {initial_state: run/states/bad.csv}\n"));
+  EXPECT_NE(errors.find("bad.csv: state CSV line 2: "), std::string::npos) << errors;
+  state.templateIds[2] = 9;
+  write("run/states/t.csv", stateCsv(state));
+  EXPECT_FALSE(load("box: {initial_state: run/states/t.csv}\n"));
+  EXPECT_NE(errors.find("platelet 2 has template 9, but the scenario has 9 templates"),
+            std::string::npos)
+      << errors;
+
+  // The templates.json of the state's run must be this scenario's templates.
+  PlateletsConfig thin;
+  thin.thickness = 30.0;
+  write("run/templates.json", templatesJson(plateletTemplates(thin)));
+  EXPECT_FALSE(load("box: {initial_state: run/states/s.csv}\n"));
+  EXPECT_NE(errors.find("the state's run has other templates"), std::string::npos) << errors;
+  EXPECT_TRUE(load("platelets: {thickness: 30 nm}\nbox: {initial_state: run/states/s.csv}\n"))
+      << errors;
+}
+
 TEST_F(ScenarioFile, FileThatIsNotAScenario) {
   EXPECT_FALSE(load("[1, 2]\n"));
   EXPECT_EQ(
@@ -496,12 +554,13 @@ TEST_F(ScenarioFile, FileThatIsNotAScenario) {
   EXPECT_FALSE(load("platelets: {count: 5\n"));
   EXPECT_NE(errors.find("s.yaml:2:1: YAML syntax error"), std::string::npos) << errors;
   EXPECT_FALSE(load("platelets: 5\nbox: [1]\npltelets: {}\n"));
-  EXPECT_EQ(errors,
-            "s.yaml:3:1: pltelets: unknown key 'pltelets' (did you mean 'platelets'?)\n"
-            "s.yaml:1:12: platelets: must be a map of keys, got \"5\" (expected keys count, "
-            "templates, area_um2, thickness, buoyant_density, inertial_density)\n"
-            "s.yaml:2:6: box: must be a map of keys, got a list (expected keys "
-            "initial_void_ratio, lateral_size, seed, min_initial_gap, wall_friction)\n");
+  EXPECT_EQ(
+      errors,
+      "s.yaml:3:1: pltelets: unknown key 'pltelets' (did you mean 'platelets'?)\n"
+      "s.yaml:1:12: platelets: must be a map of keys, got \"5\" (expected keys count, "
+      "templates, area_um2, thickness, buoyant_density, inertial_density)\n"
+      "s.yaml:2:6: box: must be a map of keys, got a list (expected keys "
+      "initial_void_ratio, lateral_size, seed, min_initial_gap, wall_friction, initial_state)\n");
 }
 
 TEST(ScenarioDescription, DefaultsWithUnits) {
