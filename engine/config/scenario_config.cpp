@@ -15,11 +15,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <initializer_list>
 #include <limits>
-#include <sstream>
 #include <string_view>
 #include <utility>
 
@@ -415,11 +413,9 @@ void readInitialState(const YAML::Node& platelets, const YAML::Node& box,
   // scenario's (the same platelets.area_um2 and thickness), or its platelets change shape.
   for (const fs::path& json : {file.parent_path() / "templates.json",
                                file.parent_path().parent_path() / "templates.json"}) {
-    std::ifstream in(json, std::ios::binary);
-    if (!in) continue;
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (text.str() != templatesJson(templates)) {
+    const Result<std::string> text = readRunFile(json.string());
+    if (!text) continue;
+    if (text.value() != templatesJson(templates)) {
       diagnostics.add(node, key,
                       "the state's run has other templates (" + json.string() +
                           ") than this scenario: give platelets.area_um2 and "

@@ -402,23 +402,25 @@ std::string paraviewCollection(const std::vector<PvdEntry>& entries) {
   return out;
 }
 
-}  // namespace claydem::engine
-
-namespace claydem::engine {
-
-Result<Configuration> readStateFile(const std::string& path) {
+Result<std::string> readRunFile(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))  // not a device or a folder (/dev/zero)
-    return Result<Configuration>::failure(path + ": not a readable file");
-  // A state of 1e6 platelets is ~150 MB; a larger "file" is not a state (/proc/kcore).
+    return Result<std::string>::failure(path + ": not a readable file");
+  // A state of 1e6 platelets is ~150 MB; a larger "file" is not a run's (/proc/kcore).
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (ec || size > (std::uintmax_t{1} << 30))
-    return Result<Configuration>::failure(path + ": not a state file (larger than 1 GiB)");
+    return Result<std::string>::failure(path + ": not a run's file (larger than 1 GiB)");
   std::ifstream in(path, std::ios::binary);
-  if (!in) return Result<Configuration>::failure(path + ": cannot read the file");
+  if (!in) return Result<std::string>::failure(path + ": cannot read the file");
   std::ostringstream text;
   text << in.rdbuf();
-  Result<Configuration> parsed = parseStateCsv(text.str());
+  return Result<std::string>::success(text.str());
+}
+
+Result<Configuration> readStateFile(const std::string& path) {
+  const Result<std::string> text = readRunFile(path);
+  if (!text) return Result<Configuration>::failure(text.error());
+  Result<Configuration> parsed = parseStateCsv(text.value());
   if (!parsed) return Result<Configuration>::failure(path + ": " + parsed.error());
   return parsed;
 }

@@ -33,7 +33,10 @@ std::string stateCsv(const Configuration& config);
 // upper > lower and quaternions of norm 1 to within 1e-6 (kept as read, not normalised).
 // Errors read "state CSV line N: message" with N 1-based.
 Result<Configuration> parseStateCsv(const std::string& text);
-// Reads and parses a state file; errors read "PATH: cannot read the file" or
+// The content of a file a run wrote (a state, templates.json): a regular file of at most 1 GiB,
+// so that a device (/dev/zero) or a folder is refused instead of read; errors start "PATH: ".
+Result<std::string> readRunFile(const std::string& path);
+// Reads and parses a state file; errors read "PATH: not a readable file" (readRunFile) or
 // "PATH: state CSV line N: message".
 Result<Configuration> readStateFile(const std::string& path);
 

@@ -248,6 +248,7 @@ class Run {
  private:
   // Setup.
   std::vector<geometry::Prism> templates() const;
+  Configuration initialConfiguration(const std::vector<geometry::Prism>& prisms) const;
   void makeSimulation(Configuration initial, const std::vector<geometry::Prism>& templates);
   void startFresh();
   bool resume();  // false: the run had finished already
@@ -319,23 +320,28 @@ void Run::makeSimulation(Configuration initial, const std::vector<geometry::Pris
   recorder_ = std::make_unique<RunRecorder>(dir_, config_.output.states, config_.output.paraview);
 }
 
+// The platelets to start from: the state of box.initial_state (SPEC 12, checked when the
+// scenario was loaded), or a generated cloud.
+Configuration Run::initialConfiguration(const std::vector<geometry::Prism>& prisms) const {
+  if (!config_.box.initialState.empty()) {
+    Result<Configuration> state = readStateFile(config_.box.initialState);
+    if (!state) throw std::runtime_error("box.initial_state: " + state.error());
+    return std::move(state).value();
+  }
+  GenerationParams gen;
+  gen.count = config_.platelets.count;
+  gen.voidRatio = config_.box.initialVoidRatio;
+  gen.lateralSize = config_.box.lateralSize;
+  gen.seed = config_.box.seed;
+  gen.minGap = config_.box.minInitialGap;
+  Result<Configuration> cloud = generateAssembly(prisms, gen);
+  if (!cloud) throw std::runtime_error("generation: " + cloud.error());
+  return std::move(cloud).value();
+}
+
 void Run::startFresh() {
   const std::vector<geometry::Prism> prisms = templates();
-  Result<Configuration> cloud = Result<Configuration>::failure("");
-  if (!config_.box.initialState.empty()) {
-    // A state of SPEC 12 (checked when the scenario was loaded): its platelets and walls.
-    cloud = readStateFile(config_.box.initialState);
-    if (!cloud) throw std::runtime_error("box.initial_state: " + cloud.error());
-  } else {
-    GenerationParams gen;
-    gen.count = config_.platelets.count;
-    gen.voidRatio = config_.box.initialVoidRatio;
-    gen.lateralSize = config_.box.lateralSize;
-    gen.seed = config_.box.seed;
-    gen.minGap = config_.box.minInitialGap;
-    cloud = generateAssembly(prisms, gen);
-    if (!cloud) throw std::runtime_error("generation: " + cloud.error());
-  }
+  Configuration start = initialConfiguration(prisms);
 
   ensureDirectory(dir_);
   // A fresh run in a folder that held another one (--force): its checkpoints and summary
@@ -351,7 +357,7 @@ void Run::startFresh() {
     writeFileAtomically(dir_ + "/resolved.yaml", std::string(emitter.c_str()) + "\n");
   }
   writeFileAtomically(dir_ + "/templates.json", templatesJson(prisms));
-  makeSimulation(std::move(cloud).value(), prisms);
+  makeSimulation(std::move(start), prisms);
   std::ostringstream msg;
   msg << "claydem: " << config_.name << ": " << sim_->configuration().size() << " platelets, box "
       << sim_->box().size().transpose() / units::kMicrometre

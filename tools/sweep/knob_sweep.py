@@ -35,7 +35,6 @@ import concurrent.futures
 import copy
 import csv
 import json
-import math
 import os
 import re
 import subprocess
