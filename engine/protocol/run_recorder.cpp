@@ -135,6 +135,9 @@ void RunRecorder::record(const Simulation& sim, Record record) {
 }
 
 void RunRecorder::writeSummary(const std::string& json) const {
+  // SPEC 12 lists compression.csv among a run's outputs: a run without compression
+  // (`compression: none`) has it with the header and no rows, as readers expect.
+  if (compression_.empty()) writeFileAtomically(outDir_ + "/compression.csv", recordsCsv({}));
   writeFileAtomically(outDir_ + "/summary.json", json);
 }
 

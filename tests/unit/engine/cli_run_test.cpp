@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -176,8 +177,11 @@ TEST(CliRunCompression, VoidRatioFallsWhileCoordinationAndFabricRise) {
     EXPECT_LT(c[1][k], c[1][k - 1]) << "e falls";
   }
   // A level at rest holds its target within the stress tolerance (2 %).
-  for (std::size_t k = 0; k < c[0].size(); ++k)
-    if (c[9][k] > 0) EXPECT_NEAR(c[0][k], c[8][k], 0.02 * c[8][k]) << "level " << k;
+  for (std::size_t k = 0; k < c[0].size(); ++k) {
+    if (c[9][k] > 0) {
+      EXPECT_NEAR(c[0][k], c[8][k], 0.02 * c[8][k]) << "level " << k;
+    }
+  }
   // The servo holds the load at 1 MPa, where the bed comes to rest (after 7150 steps,
   // measured 2026-12-18 with the servo's follow rate). Below, the gel yields under the held
   // load and the levels end at their budget (measured 0.71, 10.2 and 100.0 kPa at 1, 10 and
@@ -225,6 +229,10 @@ TEST(CliRunNoAttraction, ACentrifugedBedWithoutColloidalForcesRestsAsAJammedPile
   EXPECT_GT(c[2].back(), 3.0) << "mechanical contacts per platelet (pairs only)";
   EXPECT_LT(c[3].back(), 1e-5);
   EXPECT_EQ(c[4].back(), 0.0) << "nothing touches nothing";
+  // Without compression the run still has its compression.csv (SPEC 12): a header, no rows.
+  const std::string compression = slurp(dir / "compression.csv");
+  EXPECT_EQ(compression.rfind("state,stage,step,", 0), 0u) << compression;
+  EXPECT_EQ(std::count(compression.begin(), compression.end(), '\n'), 1) << compression;
   fs::remove_all(dir);
 }
 
