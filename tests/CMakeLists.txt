@@ -27,3 +27,6 @@ set_tests_properties(PlotRun.SyntheticCurve PROPERTIES TIMEOUT 300)
 # SPEC 10's knob test: halving and doubling artificial parameters, skipping and resuming runs.
 add_test(NAME KnobSweep.SmallSweepEndToEnd COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reference/test_knob_sweep.py $<TARGET_FILE:claydem>)
 set_tests_properties(KnobSweep.SmallSweepEndToEnd PROPERTIES TIMEOUT 300)
+# Depth profiles of a state: exact slab volumes, fabric, bad input (issue 11).
+add_test(NAME DepthProfile.SlabsOfAState COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reference/test_depth_profile.py ${PROJECT_SOURCE_DIR}/tools/analysis/depth_profile.py)
+set_tests_properties(DepthProfile.SlabsOfAState PROPERTIES TIMEOUT 300)
