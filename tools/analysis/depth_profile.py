@@ -125,6 +125,7 @@ class Prism:
         self.edges = ([(i, (i + 1) % k) for i in range(k)] +
                       [(k + i, k + (i + 1) % k) for i in range(k)] +
                       [(i, k + i) for i in range(k)])
+        self.heights = np.unique(self.vertices[:, 2])  # where the section's quadratic changes
         self.normal = r[:, 2]
         area = 0.5 * abs(sum(polygon[i, 0] * polygon[(i + 1) % k, 1] -
                              polygon[(i + 1) % k, 0] * polygon[i, 1] for i in range(k)))
@@ -149,16 +150,17 @@ class Prism:
 
     def volume_between(self, z0, z1):
         """Exact volume of the prism between the planes z0 < z1 [m^3]."""
-        heights = np.unique(self.vertices[:, 2])
-        lo, hi = max(z0, heights[0]), min(z1, heights[-1])
+        lo, hi = max(z0, self.heights[0]), min(z1, self.heights[-1])
         if hi <= lo:
             return 0.0
-        cuts = [lo] + [h for h in heights if lo < h < hi] + [hi]
+        cuts = [lo] + [h for h in self.heights if lo < h < hi] + [hi]
+        areas = [self.section_area(z) for z in cuts]
         total = 0.0
-        for a, b in zip(cuts[:-1], cuts[1:]):
+        for k in range(len(cuts) - 1):
             # The section is a quadratic in z between vertex heights: Simpson is exact.
-            total += (b - a) / 6.0 * (self.section_area(a) + 4.0 * self.section_area(0.5 * (a + b))
-                                      + self.section_area(b))
+            a, b = cuts[k], cuts[k + 1]
+            total += (b - a) / 6.0 * (areas[k] + 4.0 * self.section_area(0.5 * (a + b))
+                                      + areas[k + 1])
         return total
 
 
