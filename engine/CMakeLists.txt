@@ -25,6 +25,10 @@ add_library(claydem_engine
   core/guards.cpp
   protocol/run_protocol.cpp
   protocol/run_recorder.cpp
+  sweep/sweep_plan.cpp
+  sweep/sweep_folder.cpp
+  sweep/sweep_summary.cpp
+  sweep/sweep_slurm.cpp
   protocol/top_wall_servo.cpp
   pair_sweep.cpp
   checkpoint/byte_stream.cpp

@@ -15,6 +15,8 @@ packages=(
   # Hardening (docs/hardening.md): clang with libFuzzer and the sanitizer runtimes, and
   # LLVM's OpenMP runtime with its Archer tool, which ThreadSanitizer understands.
   clang-14 libclang-rt-14-dev libomp-14-dev
+  # a single-node Slurm for the sweep tests (tests/sweep, scripts/slurm-single-node.sh)
+  slurmctld slurmd slurm-client munge
 )
 
 missing=()

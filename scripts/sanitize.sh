@@ -23,10 +23,11 @@ run_asan() {
   # tests the Python plotting script (no C++), and CliRunCompression, a 60000-step physics
   # run that exceeds ctest's 300 s limit under ASan (it runs in the normal suite; the same
   # engine, protocol and output code runs under ASan in the other CliRun*, CliResume*,
-  # Checkpoint* and Simulation* tests).
+  # Checkpoint* and Simulation* tests), and SweepSlurm, which starts a Slurm cluster (the
+  # sweep's own code, task mode included, runs under ASan in CliSweep).
   ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:detect_stack_use_after_return=1:strict_string_checks=1:check_initialization_order=1" \
     UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1" \
-    ctest --test-dir "$dir" --output-on-failure -j "$jobs" -E '^(PlotRun\.|CliRunCompression\.)'
+    ctest --test-dir "$dir" --output-on-failure -j "$jobs" -E '^(PlotRun\.|CliRunCompression\.|SweepSlurm\.)'
 }
 
 run_tsan() {

@@ -30,3 +30,7 @@ set_tests_properties(KnobSweep.SmallSweepEndToEnd PROPERTIES TIMEOUT 300)
 # Depth profiles of a state: exact slab volumes, fabric, bad input (issue 11).
 add_test(NAME DepthProfile.SlabsOfAState COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reference/test_depth_profile.py ${PROJECT_SOURCE_DIR}/tools/analysis/depth_profile.py)
 set_tests_properties(DepthProfile.SlabsOfAState PROPERTIES TIMEOUT 300)
+# claydem sweep through a real single-node Slurm (issue 11): submit, follow, cancel, resume.
+# Skipped (77) without root or Slurm, except under CLAYDEM_REQUIRE_SLURM=1 (.ci/run).
+add_test(NAME SweepSlurm.TinySweepThroughSlurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/test_sweep_slurm.sh $<TARGET_FILE:claydem> ${PROJECT_SOURCE_DIR})
+set_tests_properties(SweepSlurm.TinySweepThroughSlurm PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)

@@ -527,7 +527,7 @@ std::optional<std::vector<double>> readLevels(const YAML::Node& node, Diagnostic
         ok = false;
       }
       previous = *level;
-      previousNode = node[i];
+      previousNode.reset(node[i]);
       levels.push_back(*level);
     }
     if (!ok) return std::nullopt;
@@ -728,10 +728,15 @@ std::vector<double> defaultCompressionLevels(double from, double to, int perDeca
 
 std::optional<ScenarioConfig> loadScenarioConfig(const std::string& path,
                                                  Diagnostics& diagnostics) {
-  const size_t errorsBefore = diagnostics.items().size();
   const std::optional<YAML::Node> loaded = loadYamlFile(path, diagnostics);
   if (!loaded) return std::nullopt;
-  const YAML::Node& root = *loaded;
+  return scenarioConfigFromYaml(*loaded, path, diagnostics);
+}
+
+std::optional<ScenarioConfig> scenarioConfigFromYaml(const YAML::Node& root,
+                                                     const std::string& path,
+                                                     Diagnostics& diagnostics) {
+  const size_t errorsBefore = diagnostics.items().size();
   if (root.IsDefined() && !root.IsNull() && !root.IsMap()) {
     diagnostics.rejectNode(
         root, "",

@@ -193,6 +193,11 @@ struct ScenarioConfig {
 // Loads and validates; on failure `diagnostics` holds every problem found and the result is
 // nullopt.
 std::optional<ScenarioConfig> loadScenarioConfig(const std::string& path, Diagnostics& diagnostics);
+// The same for a scenario already parsed (claydem sweep checks every expanded run in memory):
+// `path` names the file for the scenario's default name and for relative paths in it.
+std::optional<ScenarioConfig> scenarioConfigFromYaml(const YAML::Node& root,
+                                                     const std::string& path,
+                                                     Diagnostics& diagnostics);
 
 // The resolved configuration with every default and unit (written to the run folder as
 // resolved.yaml; loadScenarioConfig reads it back to the same values).

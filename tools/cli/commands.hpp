@@ -23,5 +23,6 @@ inline constexpr int kExitInterrupted = 130;
 int pairCommand(const std::vector<std::string>& args);
 int runCommand(const std::vector<std::string>& args);
 int statusCommand(const std::vector<std::string>& args);
+int sweepCommand(const std::vector<std::string>& args);
 
 }  // namespace claydem::cli

@@ -27,6 +27,12 @@ constexpr const char* kUsage =
     "  status DIR\n"
     "        stage, load level, steps and checkpoints of a run folder\n"
     "\n"
+    "  sweep SWEEP.yaml --out DIR [--jobs N] [--threads N] [--slurm] [--retry-failed]\n"
+    "  sweep --status DIR\n"
+    "        a base scenario with a grid or list of overrides: one run folder each, run\n"
+    "        locally or as a Slurm job array; DIR/summary.csv gathers their numbers\n"
+    "        (docs/sweeps.md)\n"
+    "\n"
     "options:\n"
     "  -h, --help     show this help\n"
     "  --version      print the version\n"
@@ -56,6 +62,7 @@ int main(int argc, char** argv) {
   if (command == "pair") return claydem::cli::pairCommand(args);
   if (command == "run") return claydem::cli::runCommand(args);
   if (command == "status") return claydem::cli::statusCommand(args);
+  if (command == "sweep") return claydem::cli::sweepCommand(args);
   std::fprintf(stderr, "claydem: unknown command '%s'\n\n%s", command.c_str(), kUsage);
   return claydem::cli::kExitBadInput;
 }
