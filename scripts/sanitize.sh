@@ -27,7 +27,7 @@ run_asan() {
   # sweep's own code, task mode included, runs under ASan in CliSweep).
   ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:detect_stack_use_after_return=1:strict_string_checks=1:check_initialization_order=1" \
     UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1" \
-    ctest --test-dir "$dir" --output-on-failure -j "$jobs" -E '^(PlotRun\.|CliRunCompression\.|SweepSlurm\.)'
+    ctest --test-dir "$dir" --output-on-failure -j "$jobs" -E '^(PlotRun\.|PlotSweep\.|CliRunCompression\.|SweepSlurm\.)'
 }
 
 run_tsan() {

@@ -34,3 +34,6 @@ set_tests_properties(DepthProfile.SlabsOfAState PROPERTIES TIMEOUT 300)
 # Skipped (77) without root or Slurm, except under CLAYDEM_REQUIRE_SLURM=1 (.ci/run).
 add_test(NAME SweepSlurm.TinySweepThroughSlurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/test_sweep_slurm.sh $<TARGET_FILE:claydem> ${PROJECT_SOURCE_DIR})
 set_tests_properties(SweepSlurm.TinySweepThroughSlurm PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+# The paper's figures from a sweep folder: grouping, seed means, formats, bad input (issue 11).
+add_test(NAME PlotSweep.SyntheticSweep COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reference/test_plot_sweep.py ${PROJECT_SOURCE_DIR}/tools/plot/plot_sweep.py)
+set_tests_properties(PlotSweep.SyntheticSweep PROPERTIES TIMEOUT 300)

@@ -77,7 +77,7 @@ SummaryTable gatherSummary(const FolderPlan& plan, const SweepFolder& folder,
   for (const std::string& k : plan.keys) t.header.push_back(k);
   for (const char* c :
        {"state", "detail", "exit_status", "attempts", "e_sedimentation", "sedimentation_at_rest",
-        "sedimentation_steps", "CN_sedimentation", "IF_sedimentation"})
+        "sedimentation_steps", "CN_sedimentation", "CN_contact_sedimentation", "IF_sedimentation"})
     t.header.emplace_back(c);
   for (double p : plan.stressesKPa) {
     t.header.push_back("e_" + stressLabel(p));
@@ -123,6 +123,7 @@ SummaryTable gatherSummary(const FolderPlan& plan, const SweepFolder& folder,
     row.push_back(flag(findKey(s, "sedimentation_at_rest")));
     row.push_back(number(findKey(s, "sedimentation_steps")));
     row.push_back(column(sed, "CN"));
+    row.push_back(column(sed, "CN_contact"));
     row.push_back(column(sed, "IF"));
     const YAML::Node levels = findKey(s, "levels");
     for (double p : plan.stressesKPa) {

@@ -291,8 +291,9 @@ TEST_F(SweepPlanTest, SummaryTableFromRunFolders) {
          "\"levels\": [{\"target_kPa\": 10, \"e\": 12.5, \"CN\": 3.1, \"IF\": 0.4, "
          "\"converged\": false}, {\"target_kPa\": 1000, \"e\": 4.25, \"CN\": 5.5, \"IF\": 0.8, "
          "\"converged\": true}]}\n";
-  std::ofstream(folder.runDir("done") + "/sedimentation.csv") << "state,e,CN,IF\na,1,2.5,0.3\n"
-                                                              << "b,1,2.75,0.35\n";
+  std::ofstream(folder.runDir("done") + "/sedimentation.csv")
+      << "state,e,CN,CN_contact,IF\na,1,2.5,1,0.3\n"
+      << "b,1,2.75,1.5,0.35\n";
   std::ofstream(folder.runDir("sed-only") + "/summary.json")
       << "{\"e_sedimentation\": 9, \"sedimentation_at_rest\": true, \"compression_levels\": 0, "
          "\"levels\": []}\n";
@@ -310,6 +311,7 @@ TEST_F(SweepPlanTest, SummaryTableFromRunFolders) {
   EXPECT_EQ(cell(0, "e_sedimentation"), "15.5");
   EXPECT_EQ(cell(0, "sedimentation_at_rest"), "0");
   EXPECT_EQ(cell(0, "CN_sedimentation"), "2.75");  // the last row
+  EXPECT_EQ(cell(0, "CN_contact_sedimentation"), "1.5");
   EXPECT_EQ(cell(0, "e_10kPa"), "12.5");
   EXPECT_EQ(cell(0, "at_rest_10kPa"), "0");
   EXPECT_EQ(cell(0, "e_1MPa"), "4.25");
