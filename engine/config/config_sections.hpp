@@ -20,7 +20,11 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <optional>
+#include <string>
+
 #include "engine/config/yaml_diagnostics.hpp"
+#include "geometry/prism.hpp"
 #include "physics/medium.hpp"
 #include "physics/pair_interaction.hpp"
 
@@ -32,6 +36,14 @@ physics::MediumParams readMedium(const YAML::Node& node, const std::string& path
                                  Diagnostics& diagnostics);
 physics::InteractionParams readInteraction(const YAML::Node& node, const std::string& path,
                                            Diagnostics& diagnostics);
+
+// A platelet shape from a map {polygon: [[x, y], ...], polygon_unit: um, thickness: 40 nm}
+// (`claydem pair`'s platelet_1 and platelet_2, a run's custom platelets.templates): the
+// polygon in polygon_unit (bare numbers SI), strictly convex, its vertices in order, checked
+// by the geometry layer so that a bad polygon is reported at the polygon node, and the
+// thickness > 0. The caller checks the map's keys.
+std::optional<geometry::Prism> readPrismNode(const YAML::Node& node, const std::string& path,
+                                             Diagnostics& diagnostics);
 
 // The resolved sections with every default and unit, for the run folder's record.
 YAML::Node describeMedium(const physics::MediumParams& params);

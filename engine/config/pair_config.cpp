@@ -18,8 +18,7 @@ using physics::Dimension;
 // A bound on {from, to, count}, so that a typo cannot allocate gigabytes.
 constexpr long long kMaxSweepCount = 1000000;
 
-// A platelet: its polygon (in polygon_unit) and thickness, validated by the geometry layer
-// so that a bad polygon is reported at the polygon node.
+// A platelet: its polygon (in polygon_unit) and thickness (readPrismNode).
 std::optional<geometry::Prism> readPlatelet(const YAML::Node& pair, std::string_view key,
                                             Diagnostics& diagnostics) {
   const std::string path = joinKeyPath("pair", key);
@@ -35,84 +34,7 @@ std::optional<geometry::Prism> readPlatelet(const YAML::Node& pair, std::string_
   }
   diagnostics.checkKeys(node, path, {"polygon", "polygon_unit", "thickness"});
 
-  double unitValue = units::kMetre;  // a bare number means SI (SPEC 1)
-  bool unitOk = true;
-  const YAML::Node unitNode = findKey(node, "polygon_unit");
-  if (unitNode.IsDefined()) {
-    const Result<double> unit = unitNode.IsScalar()
-                                    ? physics::lengthUnitFactor(unitNode.Scalar())
-                                    : Result<double>::failure("must be a unit name, e.g. \"um\"");
-    if (unit) {
-      unitValue = unit.value();
-    } else {
-      diagnostics.add(unitNode, joinKeyPath(path, "polygon_unit"), unit.error());
-      unitOk = false;
-    }
-  }
-
-  const std::string polygonPath = joinKeyPath(path, "polygon");
-  const std::string polygonExpected = "a list of [x, y] vertices, e.g. [[0, 0], [1, 0], [0, 1]]";
-  std::optional<geometry::ConvexPolygon> polygon;
-  const YAML::Node polygonNode = findKey(node, "polygon");
-  if (!polygonNode.IsDefined()) {
-    diagnostics.missing(node, "polygon", path, polygonExpected);
-  } else if (!polygonNode.IsSequence()) {
-    diagnostics.rejectNode(polygonNode, polygonPath, "must be a list of vertices", polygonExpected);
-  } else {
-    std::vector<Vec2> vertices;
-    bool verticesOk = true;
-    for (size_t i = 0; i < polygonNode.size(); ++i) {
-      const YAML::Node vertex = polygonNode[i];
-      const std::string vertexPath = polygonPath + "[" + std::to_string(i) + "]";
-      if (!vertex.IsSequence() || vertex.size() != 2) {
-        diagnostics.rejectNode(vertex, vertexPath, "must be a vertex [x, y]", polygonExpected);
-        verticesOk = false;
-        continue;
-      }
-      Vec2 point;
-      for (int axis = 0; axis < 2; ++axis) {
-        const std::optional<double> coordinate = diagnostics.quantityOf(
-            vertex[static_cast<size_t>(axis)], vertexPath + "[" + std::to_string(axis) + "]",
-            Dimension::Length, unitValue);
-        if (coordinate) {
-          point[axis] = *coordinate;
-        } else {
-          verticesOk = false;
-        }
-      }
-      vertices.push_back(point);
-    }
-    if (verticesOk && unitOk) {
-      Result<geometry::ConvexPolygon> created =
-          geometry::ConvexPolygon::create(std::move(vertices));
-      if (created) {
-        polygon = std::move(created).value();
-      } else {
-        diagnostics.add(polygonNode, polygonPath, created.error(),
-                        "a strictly convex polygon, vertices in order");
-      }
-    }
-  }
-
-  const std::optional<double> thickness =
-      diagnostics.quantity(node, "thickness", path, Dimension::Length, std::nullopt);
-  if (!thickness) return std::nullopt;
-  const YAML::Node thicknessNode = findKey(node, "thickness");
-  const std::string thicknessPath = joinKeyPath(path, "thickness");
-  if (!(*thickness > 0)) {
-    // Also reported when the polygon is bad, so both problems show at once.
-    diagnostics.rejectNode(thicknessNode, thicknessPath, "must be > 0",
-                           physics::describeExpected(Dimension::Length));
-    return std::nullopt;
-  }
-  if (!polygon) return std::nullopt;
-  Result<geometry::Prism> prism = geometry::Prism::create(*polygon, *thickness);
-  if (!prism) {
-    diagnostics.add(thicknessNode, thicknessPath, prism.error(),
-                    physics::describeExpected(Dimension::Length));
-    return std::nullopt;
-  }
-  return std::move(prism).value();
+  return readPrismNode(node, path, diagnostics);
 }
 
 // theta_deg or gap_nm: a list, or {from, to, count} with both ends included. Values are

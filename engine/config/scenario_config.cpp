@@ -335,6 +335,53 @@ void readScenario(const YAML::Node& node, ScenarioConfig& config, Diagnostics& d
   config.name = name.Scalar();
 }
 
+// platelets.templates as a list: each entry a shape of readPrismNode and a draw weight.
+constexpr long long kMaxTemplates = 1000;
+
+void readTemplateShapes(const YAML::Node& list, PlateletsConfig& platelets,
+                        Diagnostics& diagnostics) {
+  const std::string expected =
+      "paper, or a list of {polygon: [[x, y], ...], polygon_unit: nm, thickness: 40 nm, "
+      "weight: 1}";
+  platelets.templates = "custom";
+  if (list.size() == 0 || static_cast<long long>(list.size()) > kMaxTemplates) {
+    diagnostics.rejectNode(list, "platelets.templates",
+                           "must list 1 to " + std::to_string(kMaxTemplates) + " templates",
+                           expected);
+    return;
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const YAML::Node entry = list[i];
+    const std::string path = "platelets.templates[" + std::to_string(i) + "]";
+    if (!entry.IsMap()) {
+      diagnostics.rejectNode(entry, path, "must be a map", expected);
+      continue;
+    }
+    diagnostics.checkKeys(entry, path, {"polygon", "polygon_unit", "thickness", "weight"});
+    const std::optional<geometry::Prism> prism = readPrismNode(entry, path, diagnostics);
+    const std::optional<double> weight = diagnostics.number(entry, "weight", path, 1.0);
+    if (weight && !(std::isfinite(*weight) && *weight > 0)) {
+      diagnostics.rejectValue(entry, "weight", path, "must be a number > 0", "e.g. 1");
+      continue;
+    }
+    if (!prism || !weight) continue;
+    TemplateShape shape;
+    // The vertices as given (in nm): plateletTemplates rebuilds the same prism from them, and
+    // resolved.yaml writes them back exactly.
+    const YAML::Node unitNode = findKey(entry, "polygon_unit");
+    const double unit =
+        unitNode.IsDefined() ? physics::lengthUnitFactor(unitNode.Scalar()).value() : units::kMetre;
+    for (const YAML::Node& vertex : findKey(entry, "polygon")) {
+      shape.polygon.emplace_back(
+          physics::parseQuantity(vertex[0].Scalar(), Dimension::Length, unit).value(),
+          physics::parseQuantity(vertex[1].Scalar(), Dimension::Length, unit).value());
+    }
+    shape.thickness = prism->thickness();
+    shape.weight = *weight;
+    platelets.shapes.push_back(std::move(shape));
+  }
+}
+
 void readPlatelets(const YAML::Node& node, PlateletsConfig& platelets, Diagnostics& diagnostics) {
   diagnostics.checkKeys(
       node, "platelets",
@@ -342,9 +389,21 @@ void readPlatelets(const YAML::Node& node, PlateletsConfig& platelets, Diagnosti
   if (!isMapOrAbsent(node)) return;
   SectionReader reader(node, "platelets", diagnostics);
   reader.integer("count", platelets.count, 1, kMaxCount, "500");
-  if (const std::optional<std::string> templates =
-          diagnostics.choice(node, "templates", "platelets", {"paper"}, platelets.templates)) {
-    platelets.templates = *templates;
+  const YAML::Node templates = findKey(node, "templates");
+  if (templates.IsSequence()) {
+    readTemplateShapes(templates, platelets, diagnostics);
+    // The custom shapes carry their own sizes: the paper set's keys would silently do nothing.
+    for (const char* key : {"area_um2", "thickness"}) {
+      if (findKey(node, key).IsDefined()) {
+        diagnostics.rejectValue(node, key, "platelets",
+                                "sizes the paper's templates only; custom templates give "
+                                "their own polygon and thickness",
+                                "no such key with a list of templates");
+      }
+    }
+  } else if (const std::optional<std::string> set = diagnostics.choice(
+                 node, "templates", "platelets", {"paper"}, platelets.templates)) {
+    platelets.templates = *set;
   }
   reader.quantity("area_um2", Dimension::Dimensionless, platelets.area, positive, "must be > 0",
                   kSquareMicrometre);
@@ -418,8 +477,8 @@ void readInitialState(const YAML::Node& platelets, const YAML::Node& box,
     if (text.value() != templatesJson(templates)) {
       diagnostics.add(node, key,
                       "the state's run has other templates (" + json.string() +
-                          ") than this scenario: give platelets.area_um2 and "
-                          "platelets.thickness as in that run",
+                          ") than this scenario: give platelets.templates, area_um2 and "
+                          "thickness as in that run",
                       expected);
       return;
     }
@@ -774,7 +833,24 @@ std::optional<ScenarioConfig> scenarioConfigFromYaml(const YAML::Node& root,
   return config;
 }
 
+std::vector<double> templateWeights(const PlateletsConfig& platelets) {
+  std::vector<double> weights;
+  if (platelets.templates == "custom")
+    for (const TemplateShape& shape : platelets.shapes) weights.push_back(shape.weight);
+  return weights;
+}
+
 std::vector<geometry::Prism> plateletTemplates(const PlateletsConfig& platelets) {
+  if (platelets.templates == "custom") {
+    std::vector<geometry::Prism> prisms;
+    for (const TemplateShape& shape : platelets.shapes) {
+      // Checked when the scenario was read (readTemplateShapes).
+      prisms.push_back(geometry::Prism::create(
+                           geometry::ConvexPolygon::create(shape.polygon).value(), shape.thickness)
+                           .value());
+    }
+    return prisms;
+  }
   geometry::TemplateSpec spec;
   spec.area = platelets.area;
   spec.thickness = platelets.thickness;
@@ -791,14 +867,37 @@ YAML::Node describeScenario(const ScenarioConfig& config) {
   const PlateletsConfig& p = config.platelets;
   YAML::Node platelets(YAML::NodeType::Map);
   platelets["count"] = std::to_string(p.count);
-  platelets["templates"] = p.templates;
-  platelets["area_um2"] =
-      exactText(p.area, {{kSquareMicrometre, ""}}, [&](const std::string& text) {
-        const Result<double> parsed =
-            physics::parseQuantity(text, Dimension::Dimensionless, kSquareMicrometre);
-        return parsed.ok() && parsed.value() == p.area;
-      });
-  platelets["thickness"] = lengthText(p.thickness);
+  if (p.templates == "custom") {
+    // Every vertex in nm with 17 significant digits: read back to the same double.
+    YAML::Node list(YAML::NodeType::Sequence);
+    for (const TemplateShape& shape : p.shapes) {
+      YAML::Node entry(YAML::NodeType::Map);
+      YAML::Node polygon(YAML::NodeType::Sequence);
+      for (const Vec2& v : shape.polygon) {
+        YAML::Node vertex(YAML::NodeType::Sequence);
+        vertex.SetStyle(YAML::EmitterStyle::Flow);
+        vertex.push_back(shortest(v.x()));
+        vertex.push_back(shortest(v.y()));
+        polygon.push_back(vertex);
+      }
+      polygon.SetStyle(YAML::EmitterStyle::Flow);
+      entry["polygon"] = polygon;
+      entry["polygon_unit"] = "nm";
+      entry["thickness"] = lengthText(shape.thickness);
+      entry["weight"] = shortest(shape.weight);
+      list.push_back(entry);
+    }
+    platelets["templates"] = list;
+  } else {
+    platelets["templates"] = p.templates;
+    platelets["area_um2"] =
+        exactText(p.area, {{kSquareMicrometre, ""}}, [&](const std::string& text) {
+          const Result<double> parsed =
+              physics::parseQuantity(text, Dimension::Dimensionless, kSquareMicrometre);
+          return parsed.ok() && parsed.value() == p.area;
+        });
+    platelets["thickness"] = lengthText(p.thickness);
+  }
   platelets["buoyant_density"] =
       quantityText(p.buoyantDensity, Dimension::Density, {{units::kKgPerM3, "kg/m^3"}});
   platelets["inertial_density"] =

@@ -9,6 +9,9 @@
 // platelets:     {count: 500, templates: paper, area_um2: 0.64 (bare number in um^2),
 //                 thickness: 40 nm, buoyant_density: 1650 kg/m^3,
 //                 inertial_density: 1650 kg/m^3}
+//                templates may instead be a list of custom shapes (then no area_um2 or
+//                thickness): [{polygon: [[x, y], ...], polygon_unit: nm, thickness: 40 nm,
+//                weight: 1}, ...]
 // box:           {initial_void_ratio: 21.0, lateral_size: auto | "2.4 um", seed: 1,
 //                 min_initial_gap: 20 nm, wall_friction: 0,
 //                 initial_state: none | run/states/sedimentation.csv}
@@ -47,9 +50,19 @@
 
 namespace claydem::engine {
 
+// One template of a custom set (platelets.templates given as a list, issue 12): a strictly
+// convex polygon [nm] in the platelet's plane (the prism centres it), a thickness [nm], and
+// the template's draw weight (> 0; generation draws template k with probability w_k / sum w).
+struct TemplateShape {
+  std::vector<Vec2> polygon;  // as given, in order [nm]
+  double thickness = 40.0;    // [nm]
+  double weight = 1.0;
+};
+
 struct PlateletsConfig {
-  int count = 500;                  // N_p (paper: 500), 1 .. 1e6
-  std::string templates = "paper";  // template set; only "paper" (SPEC 2: 9 octagons)
+  int count = 500;                    // N_p (paper: 500), 1 .. 1e6
+  std::string templates = "paper";    // "paper" (SPEC 2: 9 octagons) or "custom" (`shapes`)
+  std::vector<TemplateShape> shapes;  // the custom set; empty for "paper"
   // Planar area of every template [nm^2] (paper 2.4: 0.64 um^2).
   double area = 0.64 * (units::kMicrometre * units::kMicrometre);
   double thickness = 40.0;  // [nm] (0.04 um)
@@ -171,7 +184,8 @@ struct CheckpointConfig {
   double everyWallTime = 600.0;  // wall-clock seconds (SI) between them; 0: no time trigger
 };
 
-// The nine templates of paper 2.4 (SPEC 2) at the configured area and thickness.
+// The templates: the nine of paper 2.4 (SPEC 2) at the configured area and thickness, or the
+// custom shapes (centred prisms, in their order).
 std::vector<geometry::Prism> plateletTemplates(const PlateletsConfig& platelets);
 
 struct ScenarioConfig {
@@ -189,6 +203,10 @@ struct ScenarioConfig {
   CheckpointConfig checkpoint;
   GuardParams guards;  // engine/core/guards.hpp
 };
+
+// The draw weights of the templates: empty for the paper's set (drawn uniformly, as
+// always), one per shape for a custom set.
+std::vector<double> templateWeights(const PlateletsConfig& platelets);
 
 // Loads and validates; on failure `diagnostics` holds every problem found and the result is
 // nullopt.

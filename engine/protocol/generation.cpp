@@ -124,6 +124,13 @@ bool farEnough(const Placed& a, const Placed& b, double minGap) {
 std::string validate(const std::vector<geometry::Prism>& templates, const GenerationParams& p) {
   std::ostringstream out;
   if (templates.empty()) return "generation: the template list is empty";
+  if (!p.templateWeights.empty()) {
+    if (p.templateWeights.size() != templates.size())
+      return "generation: " + std::to_string(p.templateWeights.size()) + " weights for " +
+             std::to_string(templates.size()) + " templates";
+    for (const double w : p.templateWeights)
+      if (!(std::isfinite(w) && w > 0)) return "generation: template weights must be > 0";
+  }
   if (p.count < 1)
     out << "generation: count must be >= 1, got " << p.count;
   else if (!(std::isfinite(p.voidRatio) && p.voidRatio > 0))
@@ -205,8 +212,18 @@ Result<Configuration> generateAssembly(const std::vector<geometry::Prism>& templ
   Configuration config;
   config.templateIds.resize(count);
   double solidVolume = 0;  // [nm^3]
+  // Weighted draws: the first template whose cumulative weight exceeds u * total.
+  std::vector<double> cumulative;
+  for (const double w : params.templateWeights)
+    cumulative.push_back((cumulative.empty() ? 0.0 : cumulative.back()) + w);
   for (int i = 0; i < count; ++i) {
-    const int id = random.below(static_cast<int>(templates.size()));
+    int id = 0;
+    if (cumulative.empty()) {
+      id = random.below(static_cast<int>(templates.size()));
+    } else {
+      const double u = random.uniform() * cumulative.back();
+      while (id + 1 < static_cast<int>(cumulative.size()) && !(u < cumulative[id])) ++id;
+    }
     config.templateIds[i] = id;
     solidVolume += templates[id].polygon().area() * templates[id].thickness();
   }

@@ -24,6 +24,9 @@ struct GenerationParams {
   std::uint64_t seed = 1;
   double minGap = 20.0;  // smallest solid-solid and solid-wall distance [nm]
   int maxAttemptsPerPlatelet = 20000;
+  // Draw weights, one per template (a custom platelets.templates); empty: every template
+  // equally likely, drawn as always (so that a seed's paper cloud does not change).
+  std::vector<double> templateWeights;
 };
 
 // Automatic lateral size: 3 times the largest template diameter (twice the largest

@@ -334,6 +334,7 @@ Configuration Run::initialConfiguration(const std::vector<geometry::Prism>& pris
   gen.lateralSize = config_.box.lateralSize;
   gen.seed = config_.box.seed;
   gen.minGap = config_.box.minInitialGap;
+  gen.templateWeights = templateWeights(config_.platelets);
   Result<Configuration> cloud = generateAssembly(prisms, gen);
   if (!cloud) throw std::runtime_error("generation: " + cloud.error());
   return std::move(cloud).value();

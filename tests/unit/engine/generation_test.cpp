@@ -264,3 +264,35 @@ TEST(GenerationTest, TwoThousandPlateletsArePlaced) {
 
 }  // namespace
 }  // namespace claydem::engine
+
+namespace claydem::engine {
+namespace {
+
+// Custom template sets draw template k with probability w_k / sum w (issue 12); a bad weight
+// list is refused; without weights the paper's uniform draw is unchanged.
+TEST(GenerationTest, WeightedTemplateDraws) {
+  GenerationParams params;
+  params.count = 400;
+  params.voidRatio = 60.0;
+  params.seed = 3;
+  params.templateWeights.assign(templates().size(), 1.0);
+  params.templateWeights[2] = 9.0 * static_cast<double>(templates().size() - 1);  // 90 % of draws
+  const Configuration config = generate(params);
+  int twos = 0;
+  for (int id : config.templateIds) twos += id == 2 ? 1 : 0;
+  // Binomial(400, 0.9): mean 360, sd 6; 5 sd either side.
+  EXPECT_GT(twos, 330);
+  EXPECT_LT(twos, 390);
+  EXPECT_TRUE(bitwiseEqual(generate(params).positions[7][0], config.positions[7][0]));
+
+  params.templateWeights = {1.0, 2.0};
+  EXPECT_NE(generateAssembly(templates(), params).error().find("2 weights for 9 templates"),
+            std::string::npos);
+  params.templateWeights.assign(templates().size(), 1.0);
+  params.templateWeights[0] = 0.0;
+  EXPECT_NE(generateAssembly(templates(), params).error().find("weights must be > 0"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace claydem::engine

@@ -24,6 +24,12 @@ void expectSame(const ScenarioConfig& a, const ScenarioConfig& b) {
   EXPECT_EQ(a.name, b.name);
   EXPECT_EQ(a.platelets.count, b.platelets.count);
   EXPECT_EQ(a.platelets.templates, b.platelets.templates);
+  ASSERT_EQ(a.platelets.shapes.size(), b.platelets.shapes.size());
+  for (std::size_t k = 0; k < a.platelets.shapes.size(); ++k) {
+    EXPECT_EQ(a.platelets.shapes[k].polygon, b.platelets.shapes[k].polygon) << "template " << k;
+    EXPECT_EQ(a.platelets.shapes[k].thickness, b.platelets.shapes[k].thickness);
+    EXPECT_EQ(a.platelets.shapes[k].weight, b.platelets.shapes[k].weight);
+  }
   EXPECT_EQ(a.platelets.area, b.platelets.area);
   EXPECT_EQ(a.platelets.thickness, b.platelets.thickness);
   EXPECT_EQ(a.platelets.buoyantDensity, b.platelets.buoyantDensity);
@@ -673,6 +679,77 @@ TEST_F(ScenarioFile, DescriptionReadsBackBitwiseForAwkwardValues) {
   config.output.paraview = true;
   config.output.logInterval = 0.25;
   expectSame(roundTrip(config), config);
+}
+
+}  // namespace
+}  // namespace claydem::engine
+
+namespace claydem::engine {
+namespace {
+
+// platelets.templates as a list (issue 12): custom convex polygons with thicknesses and draw
+// weights, in any length unit; their prisms, their weights, and the exact round trip of
+// resolved.yaml (which a resume reads).
+TEST_F(ScenarioFile, CustomTemplatesAreReadAndReadBackExactly) {
+  const auto config = load(
+      "platelets:\n"
+      "  count: 10\n"
+      "  templates:\n"
+      "    - polygon: [[0, 0], [0.3, 0], [0.3, 0.2], [0, 0.2]]\n"
+      "      polygon_unit: um\n"
+      "      thickness: 20 nm\n"
+      "      weight: 3\n"
+      "    - {polygon: [[0, 0], [1e-7, 0], [0, 1e-7]], thickness: 0.01 um}\n");
+  ASSERT_TRUE(config) << errors;
+  EXPECT_EQ(config->platelets.templates, "custom");
+  ASSERT_EQ(config->platelets.shapes.size(), 2u);
+  EXPECT_EQ(config->platelets.shapes[0].polygon[2], Vec2(300.0, 200.0));
+  EXPECT_EQ(config->platelets.shapes[1].polygon[1], Vec2(100.0, 0.0));  // bare numbers: metres
+  EXPECT_EQ(templateWeights(config->platelets), (std::vector<double>{3.0, 1.0}));
+  const std::vector<geometry::Prism> prisms = plateletTemplates(config->platelets);
+  ASSERT_EQ(prisms.size(), 2u);
+  EXPECT_NEAR(prisms[0].polygon().area(), 300.0 * 200.0, 1e-9);
+  EXPECT_NEAR(prisms[1].polygon().area(), 0.5 * 100.0 * 100.0, 1e-9);
+  EXPECT_EQ(prisms[0].thickness(), 20.0);
+  EXPECT_EQ(prisms[1].thickness(), 10.0);
+  const ScenarioConfig back = roundTrip(*config);
+  expectSame(back, *config);
+  EXPECT_EQ(templatesJson(plateletTemplates(back.platelets)), templatesJson(prisms));
+
+  // The paper's set keeps its draw (no weights).
+  EXPECT_TRUE(templateWeights(PlateletsConfig{}).empty());
+}
+
+TEST_F(ScenarioFile, BadCustomTemplatesAreReportedAtTheirLines) {
+  const auto config = load(
+      "platelets:\n"
+      "  area_um2: 0.5\n"
+      "  templates:\n"
+      "    - {polygon: [[0, 0], [2, 2], [2, 0], [0, 2]], polygon_unit: nm, thickness: 5 nm}\n"
+      "    - {polygon: [[0, 0], [2, 0], [0, 2]], polygon_unit: nm, thickness: 0 nm}\n"
+      "    - {polygon: [[0, 0], [2, 0], [0, 2]], polygon_unit: nm, thickness: 5 nm, weight: 0}\n"
+      "    - {polygon: [[0, 0], [2, 0], [0, 2]], polygon_unit: nm, thickness: 5 nm, wieght: 1}\n"
+      "    - [0, 0]\n");
+  EXPECT_FALSE(config);
+  EXPECT_NE(errors.find("s.yaml:2:13: platelets.area_um2: sizes the paper's templates only"),
+            std::string::npos)
+      << errors;
+  EXPECT_NE(errors.find("s.yaml:4:17: platelets.templates[0].polygon"), std::string::npos)
+      << errors;
+  EXPECT_NE(errors.find("platelets.templates[1].thickness: must be > 0"), std::string::npos)
+      << errors;
+  EXPECT_NE(errors.find("platelets.templates[2].weight: must be a number > 0"), std::string::npos)
+      << errors;
+  EXPECT_NE(
+      errors.find("platelets.templates[3].wieght: unknown key 'wieght' (did you mean 'weight'?)"),
+      std::string::npos)
+      << errors;
+  EXPECT_NE(errors.find("platelets.templates[4]: must be a map"), std::string::npos) << errors;
+  load("platelets: {templates: []}\n");
+  EXPECT_NE(errors.find("platelets.templates: must list 1 to 1000 templates"), std::string::npos)
+      << errors;
+  load("platelets: {templates: hexagons}\n");
+  EXPECT_NE(errors.find("platelets.templates"), std::string::npos) << errors;
 }
 
 }  // namespace
