@@ -88,16 +88,6 @@ std::string levelName(int index, double pressure) {
   return buffer;
 }
 
-SimulationParams simulationParams(const ScenarioConfig& config) {
-  SimulationParams p;
-  p.medium = config.medium;
-  p.interaction = config.interaction;
-  p.integrator = config.integrator;
-  p.buoyantDensity = config.platelets.buoyantDensity;
-  p.inertialDensity = config.platelets.inertialDensity;
-  p.wallFriction = config.box.wallFriction;
-  return p;
-}
 
 std::string jsonNumber(double x) { return std::isfinite(x) ? formatNumber(x) : "null"; }
 
@@ -920,6 +910,17 @@ std::uint64_t scenarioFingerprint(const ScenarioConfig& config) {
   YAML::Emitter emitter;
   emitter << description;
   return checkpoint::fnv1a64(emitter.c_str());
+}
+
+SimulationParams simulationParams(const ScenarioConfig& config) {
+  SimulationParams p;
+  p.medium = config.medium;
+  p.interaction = config.interaction;
+  p.integrator = config.integrator;
+  p.buoyantDensity = config.platelets.buoyantDensity;
+  p.inertialDensity = config.platelets.inertialDensity;
+  p.wallFriction = config.box.wallFriction;
+  return p;
 }
 
 RunOutcome runScenario(const ScenarioConfig& config, const RunOptions& options) {

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "engine/config/scenario_config.hpp"
+#include "engine/core/simulation.hpp"
 
 namespace claydem::engine {
 
@@ -52,6 +53,10 @@ struct RunOutcome {
 // bodies concerned). Outputs are written atomically as they are produced, so an interrupted
 // run keeps every finished record.
 RunOutcome runScenario(const ScenarioConfig& config, const RunOptions& options);
+
+// The Simulation's parameters of a scenario: medium, interaction, integrator, densities, wall
+// friction (also the benchmark's, for a bed given by a scenario).
+SimulationParams simulationParams(const ScenarioConfig& config);
 
 // The fingerprint stored in every checkpoint: FNV-1a 64 of the resolved configuration
 // (describeScenario) without the sections that cannot change the results (`checkpoint:`,

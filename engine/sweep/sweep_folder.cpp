@@ -58,7 +58,7 @@ std::string planText(const SweepPlan& plan) {
     out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << run.name;
     out << YAML::Key << "values" << YAML::Value << YAML::BeginMap;
     for (const Override& o : run.overrides)
-      out << YAML::Key << o.key << YAML::Value << YAML::DoubleQuoted << o.text;
+      if (!o.common) out << YAML::Key << o.key << YAML::Value << YAML::DoubleQuoted << o.text;
     out << YAML::EndMap << YAML::EndMap;
   }
   out << YAML::EndSeq << YAML::EndMap;

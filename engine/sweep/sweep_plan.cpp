@@ -218,6 +218,40 @@ void readRunEntries(const YAML::Node& runs, const std::vector<GridAxis>& axes,
   }
 }
 
+// `set:`: overrides applied to every run (after the base, before runs and grid), for a study
+// that changes the base without editing it. Not part of run names or the summary's columns.
+void readCommon(const YAML::Node& set, const std::vector<GridAxis>& axes,
+                const std::vector<RunEntry>& entries, std::vector<Override>& common,
+                Diagnostics& diagnostics) {
+  if (!set.IsDefined() || set.IsNull()) return;
+  if (!set.IsMap()) {
+    diagnostics.add(set, "set", "must be a map of overrides",
+                    "e.g. {sedimentation.max_steps: 200000, compression: none}");
+    return;
+  }
+  std::set<std::string> seen;
+  for (const auto& item : set) {
+    const std::string key = item.first.IsScalar() ? item.first.Scalar() : std::string();
+    if (!checkKey(item.first, "set", diagnostics)) continue;
+    if (!seen.insert(key).second) {
+      diagnostics.add(item.first, "set." + key, "is given twice");
+      continue;
+    }
+    bool elsewhere = false;
+    for (const GridAxis& a : axes) elsewhere = elsewhere || a.key == key;
+    for (const RunEntry& e : entries)
+      for (const Override& o : e.overrides) elsewhere = elsewhere || o.key == key;
+    if (elsewhere) {
+      diagnostics.add(item.first, "set." + key,
+                      "is also varied in grid or runs: give it in one place");
+      continue;
+    }
+    Override o = makeOverride(key, item.second);
+    o.common = true;
+    common.push_back(std::move(o));
+  }
+}
+
 void readSummary(const YAML::Node& summary, SweepPlan& plan, Diagnostics& diagnostics) {
   if (!diagnostics.checkKeys(summary, "summary", {"stresses"})) return;
   const YAML::Node stresses = findKey(summary, "stresses");
@@ -324,7 +358,8 @@ std::string headerComment(const SweepPlan& plan, const SweepRun& run) {
   std::ostringstream out;
   out << "# Run " << run.name << " of sweep " << plan.name << " (" << plan.file
       << "), written by claydem sweep:\n# " << plan.basePath << "\n";
-  for (const Override& o : run.overrides) out << "# with " << o.key << " = " << o.text << "\n";
+  for (const Override& o : run.overrides)
+    out << "# with " << o.key << " = " << o.text << (o.common ? " (set: every run)" : "") << "\n";
   return out.str();
 }
 
@@ -400,7 +435,8 @@ std::optional<SweepPlan> loadSweepPlan(const std::string& path, Diagnostics& dia
                     "a sweep file (docs/sweeps.md)");
     return std::nullopt;
   }
-  diagnostics.checkKeys(root, "", {"base", "name", "grid", "runs", "summary", "local", "slurm"});
+  diagnostics.checkKeys(root, "",
+                        {"base", "name", "set", "grid", "runs", "summary", "local", "slurm"});
 
   SweepPlan plan;
   plan.file = path;
@@ -432,6 +468,8 @@ std::optional<SweepPlan> loadSweepPlan(const std::string& path, Diagnostics& dia
   readGrid(findKey(root, "grid"), axes, diagnostics);
   std::vector<RunEntry> entries;
   readRunEntries(findKey(root, "runs"), axes, entries, diagnostics);
+  std::vector<Override> common;
+  readCommon(findKey(root, "set"), axes, entries, common, diagnostics);
   readSummary(findKey(root, "summary"), plan, diagnostics);
   readLocal(findKey(root, "local"), plan, diagnostics);
   readSlurm(findKey(root, "slurm"), plan.slurm, diagnostics);
@@ -462,6 +500,7 @@ std::optional<SweepPlan> loadSweepPlan(const std::string& path, Diagnostics& dia
   for (std::size_t e = 0; e < entries.size(); ++e) {
     for (std::size_t p = 0; p < points; ++p) {
       SweepRun run;
+      run.overrides = common;
       std::vector<std::string> parts;
       for (std::size_t i = 0; i < entries[e].overrides.size(); ++i) {
         run.overrides.push_back(entries[e].overrides[i]);

@@ -3,6 +3,7 @@
 //
 //   base: ../paper/n0.16.yaml          # the base scenario, relative to this file
 //   name: salinity                     # optional; default the file's stem
+//   set: {sedimentation.max_steps: 200000}  # optional; overrides for every run
 //   grid:                              # every combination; the first key varies slowest
 //     medium.concentration: [0.02 mol/L, 0.16 mol/L, 0.64 mol/L]
 //     box.seed: [1, 2, 3]
@@ -35,11 +36,12 @@ struct Override {
   std::string text;  // the value as one line of text, for names and tables
   int line = 0;      // 1-based position of the value in the sweep file
   int column = 0;
+  bool common = false;  // from `set:` (every run; not in names or the table)
 };
 
 struct SweepRun {
   std::string name;                 // folder name: runs/NAME, inputs/NAME.yaml
-  std::vector<Override> overrides;  // in the sweep file's order
+  std::vector<Override> overrides;  // `set:` first, then the runs entry, then the grid
   std::string scenarioText;         // the expanded scenario, as written to inputs/NAME.yaml
 };
 

@@ -6,17 +6,20 @@
 #   build/tools/claydem sweep scenarios/sweeps/sedimentation-question.yaml --out out/sed-q
 base: ../quickstart.yaml
 name: sedimentation-question
+set:                      # every run: sedimentation only, with the control's budget
+  compression: none
+  sedimentation.max_steps: 200000
 runs:
-  - {name: printed, compression: none}
-  - {name: no-dlvo, compression: none, interaction.dlvo_scale: 0}
-  - {name: paper-angles, compression: none, interaction.skip_dl_above: 10 deg,
+  - {name: printed}
+  - {name: no-dlvo, interaction.dlvo_scale: 0}
+  - {name: paper-angles, interaction.skip_dl_above: 10 deg,
      interaction.skip_vdw_between: [10 deg, 80 deg]}
-  - {name: dlvo-1e-3, compression: none, interaction.dlvo_scale: 1e-3}
-  - {name: dlvo-1e-6, compression: none, interaction.dlvo_scale: 1e-6}
-  - {name: dlvo-1e-9, compression: none, interaction.dlvo_scale: 1e-9}
-  - {name: gravity-1e4, compression: none, integrator.gravity: 9.81e4 m/s^2}
-  - {name: gravity-1e8, compression: none, integrator.gravity: 9.81e8 m/s^2}
-  - {name: paper-eq3, compression: none, medium.debye_convention: paper_eq3}
+  - {name: dlvo-1e-3, interaction.dlvo_scale: 1e-3}
+  - {name: dlvo-1e-6, interaction.dlvo_scale: 1e-6}
+  - {name: dlvo-1e-9, interaction.dlvo_scale: 1e-9}
+  - {name: gravity-1e4, integrator.gravity: 9.81e4 m/s^2}
+  - {name: gravity-1e8, integrator.gravity: 9.81e8 m/s^2}
+  - {name: paper-eq3, medium.debye_convention: paper_eq3}
 grid:
   box.seed: [1, 2]
 local: {threads: 1}

@@ -4,7 +4,9 @@
 // 2 threads. Google Benchmark; never run by ctest.
 //
 // The assembly is a state file (SPEC 12) of a settled paper run: $CLAYDEM_BENCH_STATE, else
-// scenarios/bench/settled-500.csv in the source tree. Larger assemblies tile it laterally,
+// scenarios/bench/settled-500.csv in the source tree; or any bed, with its own templates and
+// physics, given by a scenario file $CLAYDEM_BENCH_SCENARIO (scenarios/bench/
+// octagon-mechanical.yaml with the state octagon-mechanical-500.csv: the mechanical-only bed). Larger assemblies tile it laterally,
 // 2x2 and 4x4: copies shifted by the box's lateral size, the box extended to hold them, the
 // template ids kept. Every copy lies inside its own original walls, so copies cannot overlap;
 // across the former inner walls they now interact with each other instead of with a wall.
@@ -28,9 +30,11 @@
 #include <string>
 #include <vector>
 
+#include "engine/config/scenario_config.hpp"
 #include "engine/core/simulation.hpp"
 #include "engine/output/state_files.hpp"
 #include "engine/protocol/generation.hpp"
+#include "engine/protocol/run_protocol.hpp"
 #include "geometry/templates.hpp"
 #include "physics/medium.hpp"
 
@@ -50,8 +54,39 @@ std::string statePath() {
   return std::string(CLAYDEM_SOURCE_DIR) + "/scenarios/bench/settled-500.csv";
 }
 
-const engine::Configuration& settledState() {
-  static const engine::Configuration config = [] {
+// The bed: its templates, its settled state and the Simulation's parameters. With
+// $CLAYDEM_BENCH_SCENARIO, a scenario file giving the templates (e.g. custom ones) and the
+// medium, interaction and integrator (a mechanical-only bed is `interaction.dlvo_scale: 0`),
+// and the state of its box.initial_state, else of $CLAYDEM_BENCH_STATE; otherwise the paper bed
+// (statePath) with paper Table 1.
+struct Bed {
+  std::vector<geometry::Prism> templates;
+  engine::Configuration state;
+  engine::SimulationParams params;
+};
+
+const Bed& bed() {
+  static const Bed b = [] {
+    Bed out;
+    const char* scenario = std::getenv("CLAYDEM_BENCH_SCENARIO");
+    if (scenario != nullptr && *scenario != '\0') {
+      engine::Diagnostics diagnostics(scenario);
+      const auto config = engine::loadScenarioConfig(scenario, diagnostics);
+      if (!config) throw std::runtime_error("bench_engine: " + diagnostics.format());
+      const char* given = std::getenv("CLAYDEM_BENCH_STATE");
+      const std::string path = !config->box.initialState.empty() ? config->box.initialState
+                               : given != nullptr                ? std::string(given)
+                                                                 : std::string();
+      if (path.empty())
+        throw std::runtime_error(std::string("bench_engine: ") + scenario +
+                                 " names no box.initial_state and CLAYDEM_BENCH_STATE is not set");
+      Result<engine::Configuration> state = engine::readStateFile(path);
+      if (!state) throw std::runtime_error("bench_engine: " + state.error());
+      out.templates = engine::plateletTemplates(config->platelets);
+      out.state = std::move(state).value();
+      out.params = engine::simulationParams(*config);
+      return out;
+    }
     const std::string path = statePath();
     std::ifstream in(path, std::ios::binary);
     if (!in) throw std::runtime_error("bench_engine: cannot read " + path);
@@ -59,9 +94,12 @@ const engine::Configuration& settledState() {
     text << in.rdbuf();
     Result<engine::Configuration> parsed = engine::parseStateCsv(text.str());
     if (!parsed) throw std::runtime_error("bench_engine: " + path + ": " + parsed.error());
-    return std::move(parsed).value();
+    out.templates = geometry::paperTemplates();
+    out.state = std::move(parsed).value();
+    out.params.medium = physics::MediumParams::paperTable1(0.16);  // paper Table 1, quasi-static
+    return out;
   }();
-  return config;
+  return b;
 }
 
 // tiles x tiles lateral copies of `base`, shifted by the box's lateral size.
@@ -88,10 +126,8 @@ engine::Simulation& warmSimulation(int tiles) {
   static std::map<int, std::unique_ptr<engine::Simulation>> cache;
   std::unique_ptr<engine::Simulation>& sim = cache[tiles];
   if (!sim) {
-    engine::SimulationParams params;  // paper Table 1, quasi-static
-    params.medium = physics::MediumParams::paperTable1(0.16);
-    sim = std::make_unique<engine::Simulation>(geometry::paperTemplates(),
-                                               tiled(settledState(), tiles), params);
+    sim = std::make_unique<engine::Simulation>(bed().templates, tiled(bed().state, tiles),
+                                               bed().params);
     for (int s = 0; s < kWarmUpSteps; ++s) sim->step(0.0);
   }
   return *sim;

@@ -99,7 +99,23 @@ def run_name(b):
     return b.get("run_name", b.get("name", "?"))
 
 
-def engine_section(rows):
+# Further beds timed by bench_engine (tools/bench/run-benchmarks.sh): the JSON file's stem,
+# the section title and what the bed is. Their rows get their own section, without the paper
+# bed's 1 ms target.
+OTHER_BEDS = {
+    "bench_engine_mechanical": (
+        "Engine step, mechanical-only octagon bed",
+        "`bench_engine` with `CLAYDEM_BENCH_SCENARIO=scenarios/bench/octagon-mechanical.yaml` "
+        "and its settled state `scenarios/bench/octagon-mechanical-500.csv`: 500 regular "
+        "octagons 0.879 µm across flats and 40 nm thick (custom `platelets.templates`), no "
+        "double layer and no van der Waals (`dlvo_scale: 0`), a linear contact (K_n = 600 N/m, "
+        "K_s = K_n / 2, Coulomb friction 0.5, no rolling resistance), settled under 1e8 g: "
+        "a bed to compare with other DEM codes' polyhedra."),
+}
+
+
+def engine_section(rows, title="Engine step (settled assemblies)", description=None,
+                   target=True):
     """Markdown for the bench_engine medians: one row per (N, threads), then the speed-up,
     the linearity ratio and the target; [] without engine rows."""
     cases = {}
@@ -115,16 +131,20 @@ def engine_section(rows):
     def ms(b):
         return b["real_time"] * scale.get(b.get("time_unit", "ns"), 1e-6)
 
-    out = ["## Engine step (settled assemblies)\n"]
-    out.append("`bench_engine`: `Simulation::step` on a settled state file (quasi-static, "
-               "paper Table 1 at 0.16 mol/L), tiled laterally 1x1, 2x2 and 4x4 for larger N; "
-               "30 warm-up steps first. Not pinned: the thread count is set per case "
-               "(`omp_set_num_threads`)"
-               + (f", `OMP_WAIT_POLICY={os.environ['CLAYDEM_ENGINE_WAIT_POLICY']}`"
-                  if os.environ.get("CLAYDEM_ENGINE_WAIT_POLICY") else "")
-               + ". *ms/step* is the median over repetitions of the mean step; *median step* "
-               "is the median single step of a run (robust against other load and without "
-               "the occasional pair-list rebuild).\n")
+    out = [f"## {title}\n"]
+    if description:
+        out.append(description + " Tiled laterally 1x1, 2x2 and 4x4 for larger N; 30 warm-up "
+                   "steps first; columns as in the section above.\n")
+    else:
+        out.append("`bench_engine`: `Simulation::step` on a settled state file (quasi-static, "
+                   "paper Table 1 at 0.16 mol/L), tiled laterally 1x1, 2x2 and 4x4 for larger "
+                   "N; 30 warm-up steps first. Not pinned: the thread count is set per case "
+                   "(`omp_set_num_threads`)"
+                   + (f", `OMP_WAIT_POLICY={os.environ['CLAYDEM_ENGINE_WAIT_POLICY']}`"
+                      if os.environ.get("CLAYDEM_ENGINE_WAIT_POLICY") else "")
+                   + ". *ms/step* is the median over repetitions of the mean step; *median "
+                   "step* is the median single step of a run (robust against other load and "
+                   "without the occasional pair-list rebuild).\n")
     out.append("| N | threads | median ms/step | median step [ms] | µs per interacting pair "
                "| ns per platelet | interacting pairs | evaluated pairs | candidate pairs "
                "| rebuild fraction |")
@@ -155,7 +175,7 @@ def engine_section(rows):
             out.append(f"- Linearity: cost per platelet per step at N = {large} over N = {small}: "
                        + ", ".join(ratios) + " (1.00 is linear).")
     small = sizes[0]
-    if (small, 2) in cases:
+    if target and (small, 2) in cases:
         t = ms(cases[(small, 2)])
         verdict = "meets" if t <= ENGINE_TARGET_MS else "misses"
         note = "" if small == 500 else (f" (this run's base state has {small} platelets, not 500: "
@@ -172,9 +192,14 @@ def main(folder):
     rows = []
     engine_rows = []
     context = None
+    other_beds = {}
     for path in paths:
         benchmarks, ctx = load_benchmarks(path)
         context = context or ctx
+        stem = os.path.splitext(os.path.basename(path))[0]
+        if stem in OTHER_BEDS:
+            other_beds[stem] = [b for b in benchmarks if run_name(b).startswith(ENGINE_PREFIX)]
+            continue
         for b in benchmarks:
             if run_name(b).startswith(ENGINE_PREFIX):
                 engine_rows.append(b)
@@ -194,6 +219,9 @@ def main(folder):
             out.append(f"| `{name}` | {label} | {t:.3g} | {unit} |")
         out.append("")
     out.extend(engine_section(engine_rows))
+    for stem, (title, description) in OTHER_BEDS.items():
+        if stem in other_beds:
+            out.extend(engine_section(other_beds[stem], title, description, target=False))
     table = instruction_table(folder)
     if table:
         out.append("## Instructions per pair evaluation (callgrind, repeatable)\n")

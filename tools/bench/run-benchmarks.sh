@@ -2,7 +2,8 @@
 # Runs the benchmark executables and rewrites docs/PERFORMANCE.md with medians and the machine.
 # Usage: tools/bench/run-benchmarks.sh [repetitions]   (needs a build with CLAYDEM_BUILD_BENCH=ON)
 # Environment: CLAYDEM_BUILD_DIR (build), CLAYDEM_BENCH_STATE (the engine benchmark's settled
-# state, scenarios/bench/settled-500.csv), CLAYDEM_ENGINE_REPS (5),
+# state, scenarios/bench/settled-500.csv; the mechanical octagon bed is always
+# scenarios/bench/octagon-mechanical-500.csv), CLAYDEM_ENGINE_REPS (5),
 # CLAYDEM_ENGINE_WAIT_POLICY (passive).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -36,6 +37,18 @@ else
     --benchmark_repetitions="${CLAYDEM_ENGINE_REPS:-5}" \
     --benchmark_report_aggregates_only=true --benchmark_format=json \
     --benchmark_out="$results/bench_engine.json" --benchmark_out_format=json >/dev/null
+  # The mechanical-only bed of octagons (issue 12): the same step on another code's kind of
+  # bed, its templates and physics from the scenario that settled it.
+  mech_state=scenarios/bench/octagon-mechanical-500.csv
+  if [ -f "$mech_state" ]; then
+    env ${CLAYDEM_ENGINE_WAIT_POLICY:+OMP_WAIT_POLICY="$CLAYDEM_ENGINE_WAIT_POLICY"} \
+      CLAYDEM_BENCH_SCENARIO=scenarios/bench/octagon-mechanical.yaml \
+      CLAYDEM_BENCH_STATE="$mech_state" "$engine_exe" --benchmark_filter=BM_EngineStep \
+      --benchmark_repetitions="${CLAYDEM_ENGINE_REPS:-5}" \
+      --benchmark_report_aggregates_only=true --benchmark_format=json \
+      --benchmark_out="$results/bench_engine_mechanical.json" --benchmark_out_format=json \
+      >/dev/null
+  fi
 fi
 # Instruction counts per pair evaluation (repeatable on a noisy machine): two callgrind runs
 # of the fixed workload, N and 2N evaluations, differenced so that set-up cancels.

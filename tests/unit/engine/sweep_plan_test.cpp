@@ -105,6 +105,42 @@ TEST_F(SweepPlanTest, GridTimesListInOrderWithNamesAndScenarios) {
             std::string::npos);
 }
 
+TEST_F(SweepPlanTest, SetAppliesToEveryRunOutsideNamesAndColumns) {
+  std::string errors;
+  auto plan = load(
+      "base: scenarios/base.yaml\n"
+      "set: {compression: none, sedimentation.max_steps: 123}\n"
+      "grid: {box.seed: [1, 2]}\n",
+      errors);
+  ASSERT_TRUE(plan) << errors;
+  ASSERT_EQ(plan->runs.size(), 2u);
+  EXPECT_EQ(plan->runs[1].name, "seed-2");
+  EXPECT_EQ(plan->keys, std::vector<std::string>{"box.seed"});
+  for (const SweepRun& run : plan->runs) {
+    Diagnostics d("inputs");
+    const auto config = scenarioConfigFromYaml(YAML::Load(run.scenarioText), plan->basePath, d);
+    ASSERT_TRUE(config) << d.format();
+    EXPECT_EQ(config->sedimentation.maxSteps, 123);
+    EXPECT_FALSE(config->compression.enabled);
+  }
+  EXPECT_NE(plan->runs[0].scenarioText.find("sedimentation.max_steps = 123 (set: every run)"),
+            std::string::npos);
+  // plan.yaml keeps only the varied values.
+  const SweepFolder folder{(dir_ / "out").string()};
+  ASSERT_EQ(preparePlan(*plan, folder, "t"), "");
+  std::string error;
+  EXPECT_EQ(readFolderPlan(folder, error)->runs[0].values.size(), 1u);
+
+  plan = load("base: scenarios/base.yaml\nset: {box.seed: 3}\ngrid: {box.seed: [1, 2]}\n", errors);
+  EXPECT_NE(errors.find("sweep.yaml:2:7: set.box.seed: is also varied in grid or runs"),
+            std::string::npos)
+      << errors;
+  plan = load("base: scenarios/base.yaml\nset: {sedimentation.max_steps: -1}\n", errors);
+  EXPECT_NE(errors.find("sweep.yaml:2:32: sedimentation.max_steps: must be >= 1"),
+            std::string::npos)
+      << errors;
+}
+
 TEST_F(SweepPlanTest, NoOverridesGivesTheBaseAndListValuesNameByPosition) {
   std::string errors;
   auto plan = load("base: scenarios/base.yaml\n", errors);
