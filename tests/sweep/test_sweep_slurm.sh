@@ -7,26 +7,31 @@
 #      checkpoints, --status says interrupted, a new --slurm resumes it (attempt 2) to the
 #      same results as an uninterrupted local run of the same input.
 # usage: test_sweep_slurm.sh PATH/TO/claydem SOURCE_DIR
-# Exit 0 on success, 1 on failure, 77 (skipped) without root or Slurm, unless
-# CLAYDEM_REQUIRE_SLURM=1 (CI), which makes a missing Slurm a failure.
+# Exit 0 on success, 1 on failure, 77 (skipped) without root (or passwordless sudo) or Slurm,
+# unless CLAYDEM_REQUIRE_SLURM=1 (CI), which makes a missing Slurm a failure.
 set -euo pipefail
 claydem=$(realpath "$1")
 src=$(realpath "$2")
 work=$(mktemp -d)
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
+# The daemons need root: as root directly, else through passwordless sudo if there is one.
+as_root=()
+if [ "$(id -u)" -ne 0 ] && command -v sudo >/dev/null && sudo -n true 2>/dev/null; then
+  as_root=(sudo -n)
+fi
 set +e
-started=$("$src/scripts/slurm-single-node.sh" start "$work/slurm")
+started=$("${as_root[@]}" "$src/scripts/slurm-single-node.sh" start "$work/slurm")
 rc=$?
 set -e
 if [ "$rc" -eq 77 ]; then
-  rm -rf "$work"
+  "${as_root[@]}" rm -rf "$work"
   [ "${CLAYDEM_REQUIRE_SLURM:-0}" = 1 ] && fail "Slurm is required here (CLAYDEM_REQUIRE_SLURM=1) but cannot start"
   echo "skipped: no single-node Slurm on this machine (needs root and scripts/install-deps.sh)"
   exit 77
 fi
-[ "$rc" -eq 0 ] || { rm -rf "$work"; fail "the single-node Slurm did not start"; }
-trap '"$src/scripts/slurm-single-node.sh" stop "$work/slurm" || true; rm -rf "$work"' EXIT
+[ "$rc" -eq 0 ] || { "${as_root[@]}" rm -rf "$work"; fail "the single-node Slurm did not start"; }
+trap '"${as_root[@]}" "$src/scripts/slurm-single-node.sh" stop "$work/slurm" || true; "${as_root[@]}" rm -rf "$work"' EXIT
 eval "$started"
 cd "$work"
 
