@@ -78,6 +78,18 @@ inline std::string compareScenarios(const engine::ScenarioConfig& a,
   c.same("platelets.count", a.platelets.count, b.platelets.count);
   c.same("platelets.templates", a.platelets.templates, b.platelets.templates);
   c.same("platelets.area_um2", a.platelets.area, b.platelets.area);
+  c.same("platelets.templates (count)", a.platelets.shapes.size(), b.platelets.shapes.size());
+  for (std::size_t k = 0; k < a.platelets.shapes.size() && k < b.platelets.shapes.size(); ++k) {
+    const auto& sa = a.platelets.shapes[k];
+    const auto& sb = b.platelets.shapes[k];
+    c.same("platelets.templates[k].thickness", sa.thickness, sb.thickness);
+    c.same("platelets.templates[k].weight", sa.weight, sb.weight);
+    c.same("platelets.templates[k].polygon (vertices)", sa.polygon.size(), sb.polygon.size());
+    for (std::size_t v = 0; v < sa.polygon.size() && v < sb.polygon.size(); ++v) {
+      c.same("platelets.templates[k].polygon x", sa.polygon[v].x(), sb.polygon[v].x());
+      c.same("platelets.templates[k].polygon y", sa.polygon[v].y(), sb.polygon[v].y());
+    }
+  }
   c.same("platelets.thickness", a.platelets.thickness, b.platelets.thickness);
   c.same("platelets.buoyant_density", a.platelets.buoyantDensity, b.platelets.buoyantDensity);
   c.same("platelets.inertial_density", a.platelets.inertialDensity, b.platelets.inertialDensity);
