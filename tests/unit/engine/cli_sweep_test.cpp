@@ -26,7 +26,7 @@ std::string sweepText(const std::string& base, const std::string& extra = "") {
   return "base: " + base +
          "\n"
          "grid: {box.seed: [7, 9]}\n"
-         "runs: [{sedimentation.max_steps: 30000}]\n"
+         "runs: [{sedimentation.max_steps: 8000}]\n"
          "summary: {stresses: [10 kPa]}\n"
          "local: {jobs: 2, threads: 1}\n" +
          extra;
@@ -56,14 +56,14 @@ TEST(CliSweep, LocalRunsSkipInterruptResumeAndSummary) {
       << slurp(dir / "ref.log");
   const auto rows = csvRows(ref / "summary.csv");
   ASSERT_EQ(rows.size(), 3u) << slurp(ref / "summary.csv");
-  EXPECT_EQ(cell(rows, 1, "run"), "max_steps-30000_seed-7");
+  EXPECT_EQ(cell(rows, 1, "run"), "max_steps-8000_seed-7");
   EXPECT_EQ(cell(rows, 2, "box.seed"), "9");
   EXPECT_EQ(cell(rows, 1, "state"), "finished");
   EXPECT_EQ(cell(rows, 2, "state"), "finished");
   EXPECT_EQ(cell(rows, 1, "levels"), "3");
   EXPECT_FALSE(cell(rows, 1, "e_10kPa").empty());
   EXPECT_NE(cell(rows, 1, "e_sedimentation"), cell(rows, 2, "e_sedimentation"));  // two seeds
-  const std::string seed7 = "max_steps-30000_seed-7";
+  const std::string seed7 = "max_steps-8000_seed-7";
   const std::string summary7 = slurp(ref / "runs" / seed7 / "summary.json");
   EXPECT_NE(summary7.find("\"e_sedimentation\": " + cell(rows, 1, "e_sedimentation") + ","),
             std::string::npos);
@@ -93,11 +93,11 @@ TEST(CliSweep, LocalRunsSkipInterruptResumeAndSummary) {
   ASSERT_TRUE(record);
   EXPECT_EQ(record->state, "exited");
   EXPECT_EQ(record->exitStatus, 130);
-  EXPECT_FALSE(fs::exists(cut / "tasks" / "max_steps-30000_seed-9.json"));  // never started
+  EXPECT_FALSE(fs::exists(cut / "tasks" / "max_steps-8000_seed-9.json"));  // never started
   ASSERT_EQ(runCli({"sweep", "--status", cut.string()}, dir / "status.log"), 0);
   const std::string status = slurp(dir / "status.log");
   EXPECT_NE(status.find(seed7 + "  interrupted"), std::string::npos) << status;
-  EXPECT_NE(status.find("max_steps-30000_seed-9  pending"), std::string::npos) << status;
+  EXPECT_NE(status.find("max_steps-8000_seed-9  pending"), std::string::npos) << status;
   EXPECT_EQ(cell(csvRows(cut / "summary.csv"), 1, "state"), "interrupted");
 
   ASSERT_EQ(runCli({"sweep", sweep.string(), "--out", cut.string()}, dir / "resume.log"), 0)
@@ -107,7 +107,7 @@ TEST(CliSweep, LocalRunsSkipInterruptResumeAndSummary) {
   EXPECT_TRUE(resumed->resumed);
   EXPECT_EQ(resumed->exitStatus, 0);
   expectSameRun(ref / "runs" / seed7, cut / "runs" / seed7);
-  expectSameRun(ref / "runs" / "max_steps-30000_seed-9", cut / "runs" / "max_steps-30000_seed-9");
+  expectSameRun(ref / "runs" / "max_steps-8000_seed-9", cut / "runs" / "max_steps-8000_seed-9");
   // Every attempt is in the run's log.
   const std::string log = slurp(cut / "logs" / (seed7 + ".log"));
   EXPECT_NE(log.find("attempt 1, fresh"), std::string::npos) << log;
@@ -156,7 +156,7 @@ TEST(CliSweep, BadInputIsRefusedWithItsLineAndNothingWritten) {
   EXPECT_EQ(runCli({"sweep", good.string(), "--out", out.string(), "--dry-run"}, dir / "dry.log"),
             0);
   EXPECT_NE(slurp(dir / "dry.log")
-                .find("max_steps-30000_seed-9: sedimentation.max_steps=30000 "
+                .find("max_steps-8000_seed-9: sedimentation.max_steps=8000 "
                       "box.seed=9"),
             std::string::npos)
       << slurp(dir / "dry.log");
