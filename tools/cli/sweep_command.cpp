@@ -278,7 +278,9 @@ int sweepLocal(const SweepArgs& a) {
       plan.name.c_str(), current.runs.size(), skipped.c_str(), runs.size(),
       std::min<int>(jobs, std::max<int>(1, int(runs.size()))), threads, threads == 1 ? "" : "s");
   installSweepSignalHandlers();
-  const int failures = runLocally(folder, runs, jobs, threads);
+  // summary.csv follows the sweep: rewritten whenever a run ends.
+  const int failures =
+      runLocally(folder, runs, jobs, threads, [&] { writeSummary(current, folder, nullptr); });
   sw::SummaryTable table;
   try {
     writeSummary(current, folder, nullptr, &table);

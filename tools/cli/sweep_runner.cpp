@@ -189,9 +189,10 @@ int runOne(const sw::SweepFolder& folder, const std::string& run, int threads, i
 }
 
 int runLocally(const sw::SweepFolder& folder, const std::vector<std::string>& runs, int jobs,
-               int threads) {
+               int threads, const std::function<void()>& afterEach) {
   std::atomic<std::size_t> next{0};
   std::atomic<int> failures{0};
+  std::mutex afterMutex;
   const int workers = std::max(1, std::min<int>(jobs, std::min<int>(kMaxSlots, int(runs.size()))));
   std::vector<std::thread> pool;
   for (int w = 0; w < workers; ++w) {
@@ -201,6 +202,14 @@ int runLocally(const sw::SweepFolder& folder, const std::vector<std::string>& ru
         if (i >= runs.size()) return;
         const int code = runOne(folder, runs[i], threads, w, false);
         if (code != 0 && code != 130) ++failures;
+        if (afterEach) {
+          std::lock_guard<std::mutex> lock(afterMutex);
+          try {
+            afterEach();
+          } catch (const std::exception& e) {
+            say(std::string("after ") + runs[i] + ": " + e.what());
+          }
+        }
       }
     });
   }

@@ -5,6 +5,7 @@
 // exit with status 130; no new run is started after one.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -26,10 +27,11 @@ inline constexpr int kMaxSlots = 4096;
 int runOne(const engine::sweep::SweepFolder& folder, const std::string& run, int threads, int slot,
            bool quietLog);
 
-// Runs `runs` with at most `jobs` at once; prints a line when each starts and ends. Returns
+// Runs `runs` with at most `jobs` at once; prints a line when each starts and ends, and calls
+// `afterEach` (one call at a time) when one has ended, e.g. to rewrite summary.csv. Returns
 // how many ended with a non-zero status other than 130.
 int runLocally(const engine::sweep::SweepFolder& folder, const std::vector<std::string>& runs,
-               int jobs, int threads);
+               int jobs, int threads, const std::function<void()>& afterEach = {});
 
 // Runs a command (no shell) and captures its standard output; returns its exit status, or
 // -1 if it could not be started (`output` then holds the reason).

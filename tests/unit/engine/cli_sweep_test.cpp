@@ -100,8 +100,12 @@ TEST(CliSweep, LocalRunsSkipInterruptResumeAndSummary) {
   EXPECT_NE(status.find("max_steps-8000_seed-9  pending"), std::string::npos) << status;
   EXPECT_EQ(cell(csvRows(cut / "summary.csv"), 1, "state"), "interrupted");
 
-  ASSERT_EQ(runCli({"sweep", sweep.string(), "--out", cut.string()}, dir / "resume.log"), 0)
-      << slurp(dir / "resume.log");
+  // One run at a time: seed-9 starts only after seed-7 has ended and summary.csv was rewritten.
+  const pid_t again =
+      spawnCli({"sweep", sweep.string(), "--out", cut.string(), "--jobs", "1"}, dir / "resume.log");
+  ASSERT_TRUE(waitForFile(again, cut / "tasks" / "max_steps-8000_seed-9.json"));
+  EXPECT_EQ(cell(csvRows(cut / "summary.csv"), 1, "state"), "finished");
+  ASSERT_EQ(waitFor(again), 0) << slurp(dir / "resume.log");
   const auto resumed = sw::readTaskRecord((cut / "tasks" / (seed7 + ".json")).string());
   EXPECT_EQ(resumed->attempt, 2);
   EXPECT_TRUE(resumed->resumed);
