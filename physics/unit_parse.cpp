@@ -355,6 +355,16 @@ Result<double> parseQuantity(std::string_view text, Dimension dimension, double 
   return Result<double>::success(value);
 }
 
+std::vector<std::pair<std::string_view, double>> unitsOf(Dimension dimension) {
+  std::vector<std::pair<std::string_view, double>> out;
+  for (const UnitRow& row : kUnits) {
+    bool ascii = true;
+    for (const char c : row.name) ascii = ascii && static_cast<unsigned char>(c) < 0x80;
+    if (row.dimension == dimension && ascii) out.emplace_back(row.name, row.factor);
+  }
+  return out;
+}
+
 Result<double> lengthUnitFactor(std::string_view unit) {
   const std::string_view name = trim(unit);
   const UnitRow* row = findUnit(name);

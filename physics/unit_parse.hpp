@@ -7,6 +7,8 @@
 
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "geometry/result.hpp"
 
@@ -40,6 +42,10 @@ std::string describeExpected(Dimension dimension);
 // value of 1 bare unit (units::kDegree, units::kNanometre); 0 means "bare = SI".
 Result<double> parseQuantity(std::string_view text, Dimension dimension,
                              double bareUnitFactor = 0.0);
+
+// The units parseQuantity accepts for `dimension` whose names are plain ASCII, in the
+// table's order: {name, internal units per 1 of the unit}. Names point to static storage.
+std::vector<std::pair<std::string_view, double>> unitsOf(Dimension dimension);
 
 // Converts a length unit name ("um", "nm", "m", ...) to its internal value (nm per unit).
 Result<double> lengthUnitFactor(std::string_view unit);

@@ -121,13 +121,24 @@ std::string exactText(double internal, std::initializer_list<UnitChoice> choices
                             : std::string(buffer) + " " + std::string(first.name);
 }
 
-// As the loader reads it: parseQuantity(text) == internal.
+// As the loader reads it: parseQuantity(text) == internal. The preferred units first; where
+// none of them can hold the value exactly (a unit factor's rounding skips some doubles), any
+// other unit of the dimension: a value given as "1.75 g/cm^3" is written back exactly even
+// though 1750 kg/m^3 reads back one ulp off.
 std::string quantityText(double internal, Dimension dimension,
                          std::initializer_list<UnitChoice> choices) {
-  return exactText(internal, choices, [&](const std::string& text) {
+  const ReadsBack readsBack = [&](const std::string& text) {
     const Result<double> parsed = physics::parseQuantity(text, dimension);
     return parsed.ok() && parsed.value() == internal;
-  });
+  };
+  for (const UnitChoice& unit : choices) {
+    if (exactIn(internal, unit, readsBack)) return exactText(internal, choices, readsBack);
+  }
+  for (const auto& [name, factor] : physics::unitsOf(dimension)) {
+    if (std::optional<ExactText> text = exactIn(internal, {factor, name}, readsBack))
+      return text->text;
+  }
+  return exactText(internal, choices, readsBack);
 }
 
 std::string lengthText(double nm) {

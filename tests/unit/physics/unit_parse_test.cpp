@@ -193,5 +193,19 @@ TEST(UnitParse, DescribeExpected) {
   EXPECT_STREQ(toString(Dimension::Stiffness), "stiffness");
 }
 
+// The units of a dimension, for writing a value back in whichever of them holds it exactly.
+TEST(UnitsOf, EveryAsciiUnitOfTheDimensionWithItsFactor) {
+  const auto densities = unitsOf(Dimension::Density);
+  ASSERT_EQ(densities.size(), 2u);  // kg/m^3 and g/cm^3 (the superscript spellings left out)
+  EXPECT_EQ(densities[0].first, "kg/m^3");
+  EXPECT_EQ(densities[1].first, "g/cm^3");
+  for (const auto& [name, factor] : unitsOf(Dimension::Length)) {
+    const Result<double> one = parseQuantity("1 " + std::string(name), Dimension::Length);
+    ASSERT_TRUE(one.ok()) << name;
+    EXPECT_EQ(one.value(), factor) << name;
+  }
+  EXPECT_TRUE(unitsOf(Dimension::Dimensionless).empty());
+}
+
 }  // namespace
 }  // namespace claydem::physics
