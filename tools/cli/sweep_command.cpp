@@ -417,28 +417,27 @@ int sweepStatus(const SweepArgs& a) {
               plan->name.c_str(), a.dir.c_str(), plan->runs.size(), table.finished, table.running,
               table.failed, table.unfinished);
   std::printf("%-*s  %-11s  %s\n", int(width), "run", "state", "detail");
-  for (const sw::PlannedRun& r : plan->runs) {
-    const sw::RunStatus s = sw::inspectRun(folder, r.name, slurm);
-    std::string detail = s.detail;
-    std::string state = sw::toString(s.state);
-    if (s.state == sw::RunState::Finished) {
-      for (std::size_t i = 0; i < table.rows.size(); ++i) {
-        if (table.rows[i][0] != r.name) continue;
-        auto col = [&](const std::string& name) {
-          for (std::size_t c = 0; c < table.header.size(); ++c)
-            if (table.header[c] == name) return table.rows[i][c];
-          return std::string();
-        };
-        detail = "e_sed " + col("e_sedimentation") +
-                 (col("sedimentation_at_rest") == "1" ? " (at rest)" : " (NOT at rest)") +
-                 ", levels at rest " + col("levels_converged") + "/" + col("levels") + ", " +
-                 col("wall_time_s") + " s";
-      }
-    } else if (s.state != sw::RunState::Running && waiting.count(r.name)) {
+  // The table's rows are the plan's runs in order: each line is read off its row, not
+  // inspected again.
+  auto column = [&](std::size_t row, const char* name) {
+    for (std::size_t c = 0; c < table.header.size(); ++c)
+      if (table.header[c] == name) return table.rows[row][c];
+    return std::string();
+  };
+  for (std::size_t i = 0; i < plan->runs.size(); ++i) {
+    const std::string& run = plan->runs[i].name;
+    std::string state = column(i, "state");
+    std::string detail = column(i, "detail");
+    if (state == "finished") {
+      detail = "e_sed " + column(i, "e_sedimentation") +
+               (column(i, "sedimentation_at_rest") == "1" ? " (at rest)" : " (NOT at rest)") +
+               ", levels at rest " + column(i, "levels_converged") + "/" + column(i, "levels") +
+               ", " + column(i, "wall_time_s") + " s";
+    } else if (state != "running" && waiting.count(run)) {
       state = "queued";
-      detail = "Slurm task " + waiting[r.name];
+      detail = "Slurm task " + waiting[run];
     }
-    std::printf("%-*s  %-11s  %s\n", int(width), r.name.c_str(), state.c_str(), detail.c_str());
+    std::printf("%-*s  %-11s  %s\n", int(width), run.c_str(), state.c_str(), detail.c_str());
   }
   for (const SlurmJob& job : jobs) {
     int active = 0;
