@@ -39,6 +39,11 @@ struct PairCollector : btDbvt::ICollide {
   }
 };
 
+struct LeafCollector : btDbvt::ICollide {
+  std::vector<int>* out = nullptr;
+  void Process(const btDbvtNode* leaf) override { out->push_back(leaf->dataAsInt); }
+};
+
 }  // namespace
 
 struct AabbTree::Impl {
@@ -71,6 +76,16 @@ std::vector<std::pair<int, int>> AabbTree::overlappingPairs() const {
   impl_->tree.collideTT(impl_->tree.m_root, impl_->tree.m_root, collector);
   std::sort(pairs.begin(), pairs.end());
   return pairs;
+}
+
+void AabbTree::overlapping(const Aabb& box, std::vector<int>& out) const {
+  out.clear();
+  if (impl_->tree.m_root == nullptr) return;
+  LeafCollector collector;
+  collector.out = &out;
+  // collideTV keeps its traversal stack on its own frame: re-entrant for concurrent readers.
+  impl_->tree.collideTV(impl_->tree.m_root, toVolume(box), collector);
+  std::sort(out.begin(), out.end());
 }
 
 }  // namespace claydem::geometry

@@ -1,7 +1,8 @@
 // Broad phase: a dynamic AABB tree over the bodies (our class around Bullet's btDbvt,
 // STYLE 1; this header shows Eigen types only). Each body has one leaf; moving a body
 // refits its leaf; overlappingPairs() returns every pair of leaves whose boxes intersect,
-// as (i < j), sorted by (i, j), so the pair list never depends on the tree's shape.
+// as (i < j), sorted by (i, j), and overlapping(box) every leaf a box intersects, sorted, so
+// neither ever depends on the tree's shape.
 #pragma once
 
 #include <memory>
@@ -33,6 +34,9 @@ class AabbTree {
   int size() const;
   // Every pair (i < j) whose boxes intersect, sorted by (i, j).
   std::vector<std::pair<int, int>> overlappingPairs() const;
+  // Every body whose box intersects `box`, in increasing order, into `out` (cleared first).
+  // Reads the tree only: safe to call from several threads at once between set() calls.
+  void overlapping(const Aabb& box, std::vector<int>& out) const;
 
  private:
   struct Impl;

@@ -34,7 +34,7 @@ inline constexpr std::string_view kMagic = "CLAYCKPT";
 // 4: a stiffness patch carries its shear spring's point, its slip direction and its
 //    geometric stiffness apart.
 // 5: the protocol state carries the top wall servo's follow rate.
-inline constexpr std::uint32_t kFormatVersion = 5;
+inline constexpr std::uint32_t kFormatVersion = 6;
 inline constexpr std::size_t kHeaderBytes = 32;
 inline constexpr const char* kLatestName = "checkpoint.bin";
 inline constexpr const char* kPreviousName = "checkpoint.prev.bin";

@@ -2,17 +2,18 @@
 
 namespace claydem::engine {
 
-void BodyMotion::resize(std::size_t n) {
+void BodyMotion::resize(std::size_t n, bool withBlockMass) {
   velocity.assign(n, Vec3::Zero());
   angularVelocity.assign(n, Vec3::Zero());
   angularMomentum.assign(n, Vec3::Zero());
   lastDisplacement.assign(n, Vec3::Zero());
   lastRotation.assign(n, Vec3::Zero());
   travel.assign(n, 0.0);
-  travelAtRebuild.assign(n, 0.0);
+  boxPosition.assign(n, Vec3::Zero());
+  boxOrientation.assign(n, Quat::Identity());
   scaledMass.assign(n, Vec3::Zero());
   scaledInertia.assign(n, 0.0);
-  blockMass.assign(n, Mat6::Zero());
+  blockMass.assign(withBlockMass ? n : 0, Mat6::Zero());
   wallHistory.assign(n, {});
 }
 

@@ -21,16 +21,19 @@ struct BodyMotion {
   std::vector<Vec3> angularMomentum;  // world, about the centroid (dynamic mode) [ag nm^2/ns]
   std::vector<Vec3> lastDisplacement, lastRotation;  // the last step's [nm], [rad]
   std::vector<double> travel;                        // sum over steps of |dx| + |dtheta| R_b [nm]
-  std::vector<double> travelAtRebuild;  // `travel` at the last broad-phase rebuild [nm]
+  // The pose at which the body's broad-phase box was last computed (Simulation::refitBoxes).
+  std::vector<Vec3> boxPosition;  // [nm]
+  std::vector<Quat> boxOrientation;
   // The capped and density-scaling relaxations: translational mass per axis [ag] and
   // scalar rotational inertia [ag nm^2] of the last step.
   std::vector<Vec3> scaledMass;
   std::vector<double> scaledInertia;
-  // The block relaxations: the last step's 6x6 mass (translation, rotation) [ag, ag nm^2].
+  // The block relaxations: the last step's 6x6 mass (translation, rotation) [ag, ag nm^2];
+  // empty for the others (288 bytes a body).
   std::vector<Mat6> blockMass;
   std::vector<PerWall<physics::WallContactHistory>> wallHistory;
 
-  void resize(std::size_t n);
+  void resize(std::size_t n, bool withBlockMass);
 };
 
 struct BodyLoads {

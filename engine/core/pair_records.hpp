@@ -23,15 +23,21 @@ struct PairResult {
   bool evaluated = false;    // forces computed (within the cut-off or in contact)
   bool interacting = false;  // non-zero DL, vdW or contact force
   bool contact = false;
+  bool failed = false;  // the distance could not be computed (GJK/EPA): the step throws
   double theta = 0;
   double distanceBound = 0;   // a lower bound on d_n now [nm]
   double stiffness = 0;       // normal stiffness estimate [pN/nm] (PairStepForces)
   double overlap = 0;         // u_n [nm] (contact only)
   double forceMagnitude = 0;  // |F_dl| + |F_vdw| + |F_contact| [pN]
   Vec3 force1 = Vec3::Zero(), torque1 = Vec3::Zero(), torque2 = Vec3::Zero();
-  // Evaluated pairs: the closest points (each on its body's surface) and the unit normal
-  // from body 2 towards body 1, for the approach limiter; the stiffness patch, for the block
-  // masses (physics/stiffness_patch.hpp).
+};
+
+// What the block relaxations (block, fire) read of an evaluated pair besides its result,
+// kept beside the results only by them (about 270 bytes a pair, and most candidate pairs are
+// never evaluated): the closest points (each on its body's surface) and the unit normal from
+// body 2 towards body 1, for the approach limiter; the stiffness patch, for the block masses
+// (physics/stiffness_patch.hpp).
+struct PairBlockInput {
   Vec3 pointOn1 = Vec3::Zero(), pointOn2 = Vec3::Zero(), normal = Vec3::UnitZ();
   physics::StiffnessPatch patch;
 };

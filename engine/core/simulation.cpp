@@ -3,7 +3,9 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -42,7 +44,8 @@ Simulation::Simulation(std::vector<geometry::Prism> templates, Configuration ini
                                   std::to_string(library_.size()));
     }
   }
-  motion_.resize(n);
+  motion_.resize(n, usesPatches());
+  boxes_.resize(n);
   loads_.resize(n);
   report_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -83,6 +86,12 @@ Simulation::Simulation(std::vector<geometry::Prism> templates, Configuration ini
   }
 }
 
+bool Simulation::usesPatches() const {
+  const Relaxation relaxation = params_.integrator.relaxation;
+  return params_.integrator.mode == IntegratorMode::QuasiStatic &&
+         (relaxation == Relaxation::Block || relaxation == Relaxation::Fire);
+}
+
 void Simulation::setAngularVelocity(std::size_t body, const Vec3& omega) {
   motion_.angularVelocity[body] = omega;
   const Mat3 r = config_.orientations[body].toRotationMatrix();
@@ -90,19 +99,71 @@ void Simulation::setAngularVelocity(std::size_t body, const Vec3& omega) {
       r * library_[config_.templateIds[body]].inertia * r.transpose() * omega;
 }
 
-void Simulation::rebuildPairs() {
-  const std::size_t n = config_.size();
-  const double margin = 0.5 * (params_.interaction.cutoff + params_.integrator.skin);
-  for (std::size_t i = 0; i < n; ++i) {
-    const geometry::Prism& prism = *library_[config_.templateIds[i]].prism;
-    tree_.set(static_cast<int>(i),
-              geometry::boundingBox(prism.vertices(), config_.pose(i), margin));
-  }
-  const std::vector<std::pair<int, int>> candidates = tree_.overlappingPairs();
+double Simulation::movedSinceBox(std::size_t i) const {
+  // Any point p of the body: x - x0 = (c - c0) + (R - R0) p_b, and |(R - R0) p_b| =
+  // |(R R0^T - I) R0 p_b| <= 2 sin(phi/2) R_b, phi the angle of R R0^T, sin(phi/2) the
+  // vector part's length of q q0^* (either sign of q).
+  const Quat turn = config_.orientations[i] * motion_.boxOrientation[i].conjugate();
+  return (config_.positions[i] - motion_.boxPosition[i]).norm() +
+         2.0 * turn.vec().norm() * library_[config_.templateIds[i]].boundingRadius;
+}
 
+geometry::Aabb Simulation::boxAt(std::size_t i) const {
+  const double margin = 0.5 * (params_.interaction.cutoff + params_.integrator.skin);
+  const geometry::Prism& prism = *library_[config_.templateIds[i]].prism;
+  Pose pose;
+  pose.position = motion_.boxPosition[i];
+  pose.orientation = motion_.boxOrientation[i];
+  return geometry::boundingBox(prism.vertices(), pose, margin);
+}
+
+void Simulation::findRefits() {
+  const std::size_t n = config_.size();
+  refit_.clear();
+  if (needRebuild_) {
+    for (std::size_t i = 0; i < n; ++i) refit_.push_back(static_cast<int>(i));
+    return;
+  }
+  const double limit = 0.5 * params_.integrator.skin;
+  movedFlag_.assign(n, 0);
+#pragma omp parallel for schedule(static)
+  for (long long ii = 0; ii < static_cast<long long>(n); ++ii) {
+    const std::size_t i = static_cast<std::size_t>(ii);
+    movedFlag_[i] = movedSinceBox(i) > limit ? 1 : 0;
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (movedFlag_[i]) refit_.push_back(static_cast<int>(i));
+}
+
+void Simulation::refitBoxes() {
+  const long long count = static_cast<long long>(refit_.size());
+#pragma omp parallel for schedule(static)
+  for (long long kk = 0; kk < count; ++kk) {
+    const std::size_t i = static_cast<std::size_t>(refit_[static_cast<std::size_t>(kk)]);
+    motion_.boxPosition[i] = config_.positions[i];
+    motion_.boxOrientation[i] = config_.orientations[i];
+    boxes_[i] = boxAt(i);
+  }
+}
+
+namespace {
+
+// Resizes v to `size`, with room for a sixteenth more when it must grow: a std::vector left
+// to grow by itself doubles its capacity (120 bytes a pair of slack in the results), and one
+// grown to the exact size is reallocated, and its fresh pages faulted in, on every step that
+// adds a pair (a fifth of a 32,000-platelet step, 2026-12-24).
+template <typename T>
+void growExactly(std::vector<T>& v, std::size_t size) {
+  if (size > v.capacity()) v.reserve(size + size / 16);
+  v.resize(size);
+}
+
+}  // namespace
+
+void Simulation::mergePairList(const std::vector<std::pair<int, int>>& candidates) {
   // Merge with the old records (both sorted by (i, j)): histories and caches survive.
   std::vector<PairRecord> merged;
-  merged.reserve(candidates.size());
+  merged.reserve(candidates.size() + candidates.size() / 16);
   std::size_t old = 0;
   for (const auto& [i, j] : candidates) {
     while (old < pairs_.size() &&
@@ -119,7 +180,98 @@ void Simulation::rebuildPairs() {
     }
   }
   pairs_ = std::move(merged);
-  pairOut_.assign(pairs_.size(), PairResult{});
+}
+
+void Simulation::editPairList(const std::vector<std::pair<int, int>>& before,
+                              const std::vector<std::pair<int, int>>& after) {
+  // The refitted bodies' pairs that went and came (both sorted); every other record stays.
+  std::vector<std::pair<int, int>> gone, come;
+  std::set_difference(before.begin(), before.end(), after.begin(), after.end(),
+                      std::back_inserter(gone));
+  std::set_difference(after.begin(), after.end(), before.begin(), before.end(),
+                      std::back_inserter(come));
+  const auto key = [](const PairRecord& r) { return std::make_pair(r.body1, r.body2); };
+  // Removal: one stable compaction in place.
+  if (!gone.empty()) {
+    std::size_t write = 0, g = 0;
+    for (std::size_t k = 0; k < pairs_.size(); ++k) {
+      if (g < gone.size() && key(pairs_[k]) == gone[g]) {
+        ++g;
+        continue;
+      }
+      if (write != k) pairs_[write] = pairs_[k];
+      ++write;
+    }
+    pairs_.resize(write);
+  }
+  // Insertion: grow, then merge from the back, so that no record is moved twice.
+  if (!come.empty()) {
+    const std::size_t old = pairs_.size();
+    growExactly(pairs_, old + come.size());
+    std::size_t read = old, add = come.size(), write = pairs_.size();
+    while (add > 0) {
+      --write;
+      if (read > 0 && key(pairs_[read - 1]) > come[add - 1]) {
+        pairs_[write] = pairs_[--read];
+      } else {
+        PairRecord r;
+        r.body1 = come[add - 1].first;
+        r.body2 = come[add - 1].second;
+        pairs_[write] = r;
+        --add;
+      }
+    }
+  }
+}
+
+void Simulation::rebuildPairs() {
+  const std::size_t n = config_.size();
+  // The tree's updates in body order, from the boxes of refitBoxes().
+  for (const int i : refit_) tree_.set(i, boxes_[static_cast<std::size_t>(i)]);
+
+  // The candidates: every pair of intersecting boxes. After a full rebuild from the tree's
+  // self-collision; otherwise the old pairs of bodies that kept their boxes, and each refitted
+  // body's query (a pair of two refitted bodies found by the lower one's query), edited into
+  // the list in place.
+  if (refit_.size() != n) {
+    std::vector<std::vector<int>> hits(refit_.size());
+    const long long count = static_cast<long long>(refit_.size());
+#pragma omp parallel for schedule(dynamic, 4)
+    for (long long kk = 0; kk < count; ++kk) {
+      const std::size_t k = static_cast<std::size_t>(kk);
+      tree_.overlapping(boxes_[static_cast<std::size_t>(refit_[k])], hits[k]);
+    }
+    std::vector<std::pair<int, int>> found;
+    for (std::size_t k = 0; k < refit_.size(); ++k) {
+      const int i = refit_[k];
+      for (const int j : hits[k]) {
+        if (j == i || (movedFlag_[static_cast<std::size_t>(j)] && j < i)) continue;
+        found.emplace_back(std::min(i, j), std::max(i, j));
+      }
+    }
+    std::sort(found.begin(), found.end());
+    // The refitted bodies' pairs as they were: the same set means the same list (the usual
+    // case: a box moves on and still meets the same neighbours), and nothing is rebuilt.
+    std::vector<std::pair<int, int>> before;
+    for (const int i : refit_) {
+      for (int e = bodyPairStart_[static_cast<std::size_t>(i)];
+           e < bodyPairStart_[static_cast<std::size_t>(i) + 1]; ++e) {
+        const PairRecord& r =
+            pairs_[static_cast<std::size_t>(bodyPairs_[static_cast<std::size_t>(e)] >> 1)];
+        const int other = r.body1 == i ? r.body2 : r.body1;
+        if (movedFlag_[static_cast<std::size_t>(other)] && other < i) continue;
+        before.emplace_back(r.body1, r.body2);
+      }
+    }
+    std::sort(before.begin(), before.end());
+    if (before == found) return;
+    editPairList(before, found);
+  } else {
+    mergePairList(tree_.overlappingPairs());
+  }
+  // Every result is written by computePairs() before it is read: no initialisation needed.
+  growExactly(pairOut_, pairs_.size());
+  growExactly(pairBlock_, usesPatches() ? pairs_.size() : 0);
 
   // CSR lists: each body's pairs in increasing k.
   bodyPairStart_.assign(n + 1, 0);
@@ -137,25 +289,24 @@ void Simulation::rebuildPairs() {
     bodyPairs_[static_cast<std::size_t>(fill[static_cast<std::size_t>(r.body2)]++)] =
         static_cast<int>(2 * k + 1);
   }
-  motion_.travelAtRebuild = motion_.travel;
   needRebuild_ = false;
 }
 
 void Simulation::computePairs() {
   const physics::InteractionParams& ip = params_.interaction;
   const std::vector<double>& travel = motion_.travel;
-  // Only the block relaxations read the stiffness patches.
-  const Relaxation relaxation = params_.integrator.relaxation;
-  const bool withPatch = params_.integrator.mode == IntegratorMode::QuasiStatic &&
-                         (relaxation == Relaxation::Block || relaxation == Relaxation::Fire);
+  const bool withPatch = usesPatches();
   const long long count = static_cast<long long>(pairs_.size());
-  std::vector<unsigned char> failed(pairs_.size(), 0);
-#pragma omp parallel for schedule(dynamic, 32)
+  bool anyFailed = false;
+  int evaluated = 0, interacting = 0, contacts = 0;  // integer sums: exact in any order
+#pragma omp parallel for schedule(dynamic, 32) reduction(|| : anyFailed) \
+    reduction(+ : evaluated, interacting, contacts)
   for (long long kk = 0; kk < count; ++kk) {
     const std::size_t k = static_cast<std::size_t>(kk);
     PairRecord& rec = pairs_[k];
     PairResult& out = pairOut_[k];
     out = PairResult{};
+    if (withPatch) pairBlock_[k] = PairBlockInput{};
     const std::size_t i = static_cast<std::size_t>(rec.body1);
     const std::size_t j = static_cast<std::size_t>(rec.body2);
     if (rec.known) {
@@ -173,7 +324,8 @@ void Simulation::computePairs() {
     const geometry::ClosestPoints closest =
         geometry::prismClosestPoints(*t1.hull, pose1, *t2.hull, pose2, &rec.gjk);
     if (!closest.valid) {
-      failed[k] = 1;
+      out.failed = true;
+      anyFailed = true;
       continue;
     }
     rec.distance = closest.distance;
@@ -198,6 +350,9 @@ void Simulation::computePairs() {
     out.evaluated = true;
     out.interacting = f.interacting;
     out.contact = f.contact;
+    ++evaluated;
+    interacting += f.interacting ? 1 : 0;
+    contacts += f.contact ? 1 : 0;
     out.theta = f.theta;
     out.stiffness = f.stiffness;
     out.overlap = f.contact ? ip.mechanicalGap - closest.distance : 0.0;
@@ -208,13 +363,18 @@ void Simulation::computePairs() {
     // between repulsion and attraction is not mistaken for an unloaded one.
     out.forceMagnitude =
         f.doubleLayer.force.norm() + f.vanDerWaals.force.norm() + f.mechanical.force.norm();
-    out.pointOn1 = closest.pointOn1;
-    out.pointOn2 = closest.pointOn2;
-    out.normal = closest.normal;
-    out.patch = f.patch;
+    if (withPatch) {
+      PairBlockInput& block = pairBlock_[k];
+      block.pointOn1 = closest.pointOn1;
+      block.pointOn2 = closest.pointOn2;
+      block.normal = closest.normal;
+      block.patch = f.patch;
+    }
   }
+  pairCounts_ = {evaluated, interacting, contacts};
+  if (!anyFailed) return;
   for (std::size_t k = 0; k < pairs_.size(); ++k) {
-    if (failed[k]) {
+    if (pairOut_[k].failed) {
       std::ostringstream msg;
       msg << "step " << steps_ << ": the distance between platelets " << pairs_[k].body1 << " and "
           << pairs_[k].body2 << " could not be computed (GJK/EPA failed)";
@@ -323,8 +483,8 @@ void Simulation::gatherLoads() {
 }
 
 void Simulation::moveBodies() {
-  const StepView view{library_, params_,  wallContact_,   config_.box, dt_,     loads_,
-                      pairs_,   pairOut_, bodyPairStart_, bodyPairs_,  wallOut_};
+  const StepView view{library_, params_,  wallContact_, config_.box,    dt_,        loads_,
+                      pairs_,   pairOut_, pairBlock_,   bodyPairStart_, bodyPairs_, wallOut_};
   if (params_.integrator.mode == IntegratorMode::Dynamic) {
     integrateDynamic(view, config_, motion_, report_);
     return;
@@ -391,31 +551,47 @@ void Simulation::reduceStatistics(double topWallStep) {
   st.maxForceRatio = meanScale > 0 ? worst / meanScale : 0.0;
   st.inertiaRatio = n > 0 ? sumMass / static_cast<double>(n) : 1.0;
   kineticEnergy_ = st.kineticEnergy;
-  for (const PairResult& r : pairOut_) {
-    st.evaluatedPairs += r.evaluated ? 1 : 0;
-    st.interactingPairs += r.interacting ? 1 : 0;
-    st.contactPairs += r.contact ? 1 : 0;
-  }
+  st.evaluatedPairs = pairCounts_[0];
+  st.interactingPairs = pairCounts_[1];
+  st.contactPairs = pairCounts_[2];
   st.candidatePairs = static_cast<int>(pairs_.size());
 
   // The top wall moves after the forces of this step.
   config_.box.upper.z() += topWallStep;
-
-  double maxTravel = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    maxTravel = std::max(maxTravel, motion_.travel[i] - motion_.travelAtRebuild[i]);
-  if (maxTravel > 0.5 * params_.integrator.skin) needRebuild_ = true;
 }
 
 void Simulation::step(double topWallStep) {
-  const bool rebuilt = needRebuild_;
-  if (needRebuild_) rebuildPairs();
+  using Clock = std::chrono::steady_clock;
+  StageSeconds& times = stageSeconds_;
+  Clock::time_point mark = Clock::now();
+  const auto lap = [&mark](double& into) {
+    const Clock::time_point now = Clock::now();
+    into += std::chrono::duration<double>(now - mark).count();
+    mark = now;
+  };
+  findRefits();
+  const bool rebuilt = !refit_.empty();
+  if (rebuilt) {
+    refitBoxes();
+    lap(times.boxes);
+    rebuildPairs();
+    ++times.rebuilds;
+    times.refits += static_cast<long long>(refit_.size());
+  } else {
+    lap(times.boxes);
+  }
+  lap(times.rebuild);
   computePairs();
+  lap(times.pairs);
   gatherLoads();
+  lap(times.loads);
   moveBodies();
+  lap(times.motion);
   reduceStatistics(topWallStep);
   stats_.rebuilt = rebuilt;
   ++steps_;
+  lap(times.statistics);
+  ++times.steps;
 }
 
 std::vector<PairSample> Simulation::pairSamples() const {

@@ -1,7 +1,8 @@
 // The simulation state and one step of the pipeline (SPEC 9, 10; docs/engine.md), in stages:
 //
-//   1. pairs      broad phase (AABB tree, boxes inflated by (cut-off + skin)/2, rebuilt only
-//                 when some body has travelled more than skin/2), narrow phase per candidate
+//   1. pairs      broad phase (AABB tree, boxes inflated by (cut-off + skin)/2; a body's box
+//                 is computed again only once some point of it has moved more than skin/2,
+//                 and then only its pairs are looked up again), narrow phase per candidate
 //                 (skipped while a conservative bound keeps the pair beyond the cut-off;
 //                 otherwise the prism GJK, warm-started), and the pair law
 //                 (physics::evaluatePairStep with the pair's contact history);
@@ -9,8 +10,7 @@
 //                 wall contacts (walls.hpp), gravity -> BodyLoads (body_state.hpp);
 //   3. motion     one integrator (relaxation/relaxation.hpp): dynamic, or one of the
 //                 quasi-static relaxations (capped by default);
-//   4. statistics StepStats reduced in body order (step_stats.hpp), the top wall's move and
-//                 the rebuild trigger.
+//   4. statistics StepStats reduced in body order (step_stats.hpp) and the top wall's move.
 //
 // Every parallel loop writes only its own slots and every sum runs in a fixed order, so the
 // result is bitwise identical for any number of OpenMP threads (SPEC 10).
@@ -57,6 +57,9 @@ class Simulation {
   double timeStep() const { return dt_; }
   long long stepCount() const { return steps_; }
   const StepStats& stats() const { return stats_; }
+  // Time per stage of step() (benchmarks only).
+  const StageSeconds& stageSeconds() const { return stageSeconds_; }
+  void resetStageSeconds() { stageSeconds_ = StageSeconds{}; }
 
   // Velocities (world frame): the centroid [nm/ns] and the angular velocity [rad/ns].
   std::vector<Vec3>& velocities() { return motion_.velocity; }
@@ -101,15 +104,15 @@ class Simulation {
   // bits, so that a restored simulation continues bit for bit. Saved: the configuration and
   // box (the moved top wall included), dt and the step count, every per-body array of the
   // integrator (velocities, angular momenta, last displacements and rotations, travel
-  // counters, scaled and block masses, FIRE's state, wall contact histories and outputs),
-  // the pair records (pair
-  // list, contact histories, GJK warm-start simplices, last distances and travel counters),
-  // the last step's pair results and statistics (the servo and the records read them), the
-  // CSR lists, the rebuild flag and the kinetic-energy bookkeeping. Not saved: the AABB
-  // tree. It is read only inside rebuildPairs(), which first sets every leaf's box, and
-  // overlappingPairs() returns the pairs of intersecting boxes sorted by (i, j), so the
-  // pair list does not depend on the tree's shape (checkpoint_simulation_test checks a
-  // restored run against an uninterrupted one across rebuilds).
+  // counters, the poses of the broad-phase boxes, scaled and block masses, FIRE's state,
+  // wall contact histories and outputs), the pair records (pair list, contact histories,
+  // GJK warm-start simplices, last distances and travel counters), the last step's pair
+  // results and statistics (the servo and the records read them), the CSR lists, the rebuild
+  // flag and the kinetic-energy bookkeeping. Not saved: the AABB tree. Restoring sets every
+  // leaf to the box at its saved pose (boxAt, the same bits), and both queries return
+  // intersecting boxes in sorted order, so the pair list does not depend on the tree's shape
+  // (checkpoint_simulation_test checks a restored run against an uninterrupted one across
+  // refits).
   // restoreState() needs a Simulation built from the same templates and parameters (any
   // initial configuration, e.g. an empty one) and throws checkpoint::CheckpointError on a
   // payload that does not fit them.
@@ -117,8 +120,23 @@ class Simulation {
   void restoreState(checkpoint::ByteReader& in);
 
  private:
-  // The stages of step().
+  // Only the block relaxations (block, fire) read stiffness patches and block masses.
+  bool usesPatches() const;
+  // The stages of step(). The broad phase: findRefits() lists the bodies whose box must be
+  // computed again (all at the first step; then those with a point moved more than skin/2
+  // since their box was computed, movedSinceBox), refitBoxes() computes them at the bodies'
+  // poses now, rebuildPairs() updates the tree and the pair list: every pair of intersecting
+  // boxes, the old records merged in (histories and caches survive).
+  double movedSinceBox(std::size_t body) const;  // bound on any point's displacement [nm]
+  geometry::Aabb boxAt(std::size_t body) const;  // the box at motion_.boxPosition/Orientation
+  void findRefits();
+  void refitBoxes();
   void rebuildPairs();
+  // The new list from all candidates (sorted), merging the old records in.
+  void mergePairList(const std::vector<std::pair<int, int>>& candidates);
+  // The list edited in place: the refitted bodies' pairs `before` replaced by `after`.
+  void editPairList(const std::vector<std::pair<int, int>>& before,
+                    const std::vector<std::pair<int, int>>& after);
   void computePairs();
   void gatherLoads();
   void moveBodies();
@@ -141,13 +159,19 @@ class Simulation {
   // Pairs in (i, j) order and each body's pairs as (k, sign) sorted by k (CSR).
   std::vector<PairRecord> pairs_;
   std::vector<PairResult> pairOut_;
+  std::vector<PairBlockInput> pairBlock_;  // per pair, if usesPatches(); else empty
+  std::array<int, 3> pairCounts_{};        // this step's evaluated, interacting, contact pairs
   std::vector<int> bodyPairStart_;
   std::vector<int> bodyPairs_;  // k * 2 + (0: body is 1, 1: body is 2)
   geometry::AabbTree tree_;
+  std::vector<geometry::Aabb> boxes_;     // each body's box in the tree
+  std::vector<int> refit_;                // this step's bodies to refit, in increasing order
+  std::vector<unsigned char> movedFlag_;  // per body: in refit_ (incremental refits only)
   bool needRebuild_ = true;
 
   std::vector<physics::WallContactParams> wallContact_;  // per template
   StepStats stats_;
+  StageSeconds stageSeconds_;
   double kineticEnergy_ = 0;
   double lastHalfKinetic_ = -1;
 };

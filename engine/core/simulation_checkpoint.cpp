@@ -136,11 +136,14 @@ void Simulation::saveState(checkpoint::ByteWriter& out) const {
   writeVec3s(out, motion_.lastDisplacement);
   writeVec3s(out, motion_.lastRotation);
   writeDoubles(out, motion_.travel);
-  writeDoubles(out, motion_.travelAtRebuild);
+  writeVec3s(out, motion_.boxPosition);
+  for (const Quat& q : motion_.boxOrientation) out.quat(q);
   writeVec3s(out, motion_.scaledMass);
   writeDoubles(out, motion_.scaledInertia);
+  // Relaxations without block masses write zeros (the format does not depend on it).
   for (std::size_t i = 0; i < n; ++i) {
-    for (int k = 0; k < 36; ++k) out.f64(motion_.blockMass[i].data()[k]);
+    for (int k = 0; k < 36; ++k)
+      out.f64(motion_.blockMass.empty() ? 0.0 : motion_.blockMass[i].data()[k]);
   }
   for (std::size_t i = 0; i < n; ++i) {
     for (const Wall w : kWalls) {
@@ -173,7 +176,9 @@ void Simulation::saveState(checkpoint::ByteWriter& out) const {
     out.boolean(r.known);
   }
   out.u64(pairOut_.size());
-  for (const PairResult& r : pairOut_) {
+  const PairBlockInput noBlock{};
+  for (std::size_t k = 0; k < pairOut_.size(); ++k) {
+    const PairResult& r = pairOut_[k];
     out.boolean(r.evaluated);
     out.boolean(r.interacting);
     out.boolean(r.contact);
@@ -185,10 +190,12 @@ void Simulation::saveState(checkpoint::ByteWriter& out) const {
     out.vec3(r.force1);
     out.vec3(r.torque1);
     out.vec3(r.torque2);
-    out.vec3(r.pointOn1);
-    out.vec3(r.pointOn2);
-    out.vec3(r.normal);
-    writePatch(out, r.patch);
+    // Relaxations without them write the defaults (the format does not depend on it).
+    const PairBlockInput& block = pairBlock_.empty() ? noBlock : pairBlock_[k];
+    out.vec3(block.pointOn1);
+    out.vec3(block.pointOn2);
+    out.vec3(block.normal);
+    writePatch(out, block.patch);
   }
   writeInts(out, bodyPairStart_);
   writeInts(out, bodyPairs_);
@@ -254,12 +261,17 @@ void Simulation::restoreState(checkpoint::ByteReader& in) {
   motion_.lastDisplacement = readVec3s(in, n, "last displacements");
   motion_.lastRotation = readVec3s(in, n, "last rotations");
   motion_.travel = readDoubles(in, n, "travel counters");
-  motion_.travelAtRebuild = readDoubles(in, n, "travel counters at the last rebuild");
+  motion_.boxPosition = readVec3s(in, n, "positions of the broad-phase boxes");
+  motion_.boxOrientation.assign(n, Quat::Identity());
+  for (Quat& q : motion_.boxOrientation) q = in.quat();
   motion_.scaledMass = readVec3s(in, n, "scaled masses");
   motion_.scaledInertia = readDoubles(in, n, "scaled inertias");
-  motion_.blockMass.assign(n, Mat6::Zero());
+  motion_.blockMass.assign(usesPatches() ? n : 0, Mat6::Zero());
   for (std::size_t i = 0; i < n; ++i) {
-    for (int k = 0; k < 36; ++k) motion_.blockMass[i].data()[k] = in.f64();
+    for (int k = 0; k < 36; ++k) {
+      const double value = in.f64();
+      if (!motion_.blockMass.empty()) motion_.blockMass[i].data()[k] = value;
+    }
   }
   motion_.wallHistory.assign(n, {});
   wallOut_.assign(n, {});
@@ -302,7 +314,9 @@ void Simulation::restoreState(checkpoint::ByteReader& in) {
   }
   pairOut_.assign(in.count(3 + 40 + 72 + 72 + 144), PairResult{});
   if (pairOut_.size() != pairs_.size()) in.fail("pair results do not match the pair records");
-  for (PairResult& r : pairOut_) {
+  pairBlock_.assign(usesPatches() ? pairOut_.size() : 0, PairBlockInput{});
+  for (std::size_t k = 0; k < pairOut_.size(); ++k) {
+    PairResult& r = pairOut_[k];
     r.evaluated = in.boolean();
     r.interacting = in.boolean();
     r.contact = in.boolean();
@@ -314,10 +328,12 @@ void Simulation::restoreState(checkpoint::ByteReader& in) {
     r.force1 = in.vec3();
     r.torque1 = in.vec3();
     r.torque2 = in.vec3();
-    r.pointOn1 = in.vec3();
-    r.pointOn2 = in.vec3();
-    r.normal = in.vec3();
-    r.patch = readPatch(in);
+    PairBlockInput block;
+    block.pointOn1 = in.vec3();
+    block.pointOn2 = in.vec3();
+    block.normal = in.vec3();
+    block.patch = readPatch(in);
+    if (!pairBlock_.empty()) pairBlock_[k] = block;
   }
   bodyPairStart_ = readInts(in);
   bodyPairs_ = readInts(in);
@@ -359,8 +375,15 @@ void Simulation::restoreState(checkpoint::ByteReader& in) {
   st.rebuilt = in.boolean();
   kineticEnergy_ = in.f64();
   lastHalfKinetic_ = in.f64();
-  // The broad-phase tree gets every body's box at the next rebuildPairs() (see the header),
-  // so its leaves only have to exist for no more bodies than there are now.
+  // The broad-phase tree: every leaf at the box of its saved pose (after a full rebuild is
+  // due, the next step sets them anyway).
+  boxes_.resize(n);
+  if (!needRebuild_) {
+    for (std::size_t i = 0; i < n; ++i) {
+      boxes_[i] = boxAt(i);
+      tree_.set(static_cast<int>(i), boxes_[i]);
+    }
+  }
 }
 
 }  // namespace claydem::engine

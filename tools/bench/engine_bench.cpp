@@ -1,15 +1,18 @@
-// Cost of one engine step on settled assemblies (issue 3): time per step and per interacting
-// pair per step, for 500, 2000 and 8000 platelets on 1 and 2 threads; the cost must grow
-// linearly with N. Target: one step of the settled 500-platelet assembly in at most 3 ms on
-// 2 threads. Google Benchmark; never run by ctest.
+// Cost of one engine step on settled assemblies (issues 3 and 12): time per step and per
+// interacting pair per step, for 500 to 128,000 platelets on 1 and 2 threads, with the heap
+// each platelet takes and the share of each stage of the step (Simulation::stageSeconds: the
+// serial fraction). Targets (issue 12): the settled 500-platelet step in at most 1 ms on 2
+// threads and 2 us per interacting pair on one; the cost per platelet at 32k and 128k within
+// 1.2x of that at 500; at most 4 KiB per platelet. Google Benchmark; never run by ctest.
 //
 // The assembly is a state file (SPEC 12) of a settled paper run: $CLAYDEM_BENCH_STATE, else
 // scenarios/bench/settled-500.csv in the source tree; or any bed, with its own templates and
 // physics, given by a scenario file $CLAYDEM_BENCH_SCENARIO (scenarios/bench/
-// octagon-mechanical.yaml with the state octagon-mechanical-500.csv: the mechanical-only bed). Larger assemblies tile it laterally,
-// 2x2 and 4x4: copies shifted by the box's lateral size, the box extended to hold them, the
-// template ids kept. Every copy lies inside its own original walls, so copies cannot overlap;
-// across the former inner walls they now interact with each other instead of with a wall.
+// octagon-mechanical.yaml with the state octagon-mechanical-500.csv: the mechanical-only
+// bed). Larger assemblies tile it laterally, 2x2 to 16x16: copies shifted by the box's
+// lateral size, the box extended to hold them, the template ids kept. Every copy lies inside
+// its own original walls, so copies cannot overlap; across the former inner walls they now
+// interact with each other instead of with a wall.
 //
 // Each tile count's Simulation (paper Table 1 at 0.16 mol/L, quasi-static) is built once and
 // warmed up by kWarmUpSteps steps (pair lists built, GJK caches warm), then shared by the
@@ -17,6 +20,7 @@
 // thread count (SPEC 10), and a settled assembly barely changes over the steps timed. Each
 // run first takes kRewarmSteps untimed steps at its own thread count (OpenMP's thread team).
 #include <benchmark/benchmark.h>
+#include <malloc.h>
 #include <omp.h>
 
 #include <algorithm>
@@ -122,30 +126,46 @@ engine::Configuration tiled(const engine::Configuration& base, int tiles) {
   return out;
 }
 
-engine::Simulation& warmSimulation(int tiles) {
-  static std::map<int, std::unique_ptr<engine::Simulation>> cache;
-  std::unique_ptr<engine::Simulation>& sim = cache[tiles];
-  if (!sim) {
-    sim = std::make_unique<engine::Simulation>(bed().templates, tiled(bed().state, tiles),
-                                               bed().params);
-    for (int s = 0; s < kWarmUpSteps; ++s) sim->step(0.0);
+// Bytes of heap in use (glibc's allocator: small blocks and mmap'd ones).
+double heapBytes() {
+  const struct mallinfo2 info = mallinfo2();
+  return static_cast<double>(info.uordblks) + static_cast<double>(info.hblkhd);
+}
+
+struct WarmSimulation {
+  std::unique_ptr<engine::Simulation> sim;
+  double heapPerPlatelet = 0;  // heap grown by building it and its warm-up, per platelet [B]
+};
+
+WarmSimulation& warmSimulation(int tiles) {
+  static std::map<int, WarmSimulation> cache;
+  WarmSimulation& warm = cache[tiles];
+  if (!warm.sim) {
+    bed();  // the shared bed is not counted
+    const double before = heapBytes();
+    warm.sim = std::make_unique<engine::Simulation>(bed().templates, tiled(bed().state, tiles),
+                                                    bed().params);
+    for (int s = 0; s < kWarmUpSteps; ++s) warm.sim->step(0.0);
+    warm.heapPerPlatelet =
+        (heapBytes() - before) / static_cast<double>(warm.sim->configuration().size());
   }
-  return *sim;
+  return warm;
 }
 
 void BM_EngineStep(benchmark::State& state) {
   const int tiles = static_cast<int>(state.range(0));
   const int threads = static_cast<int>(state.range(1));
   omp_set_num_threads(threads);
-  engine::Simulation* simulation = nullptr;
+  WarmSimulation* warm = nullptr;
   try {
-    simulation = &warmSimulation(tiles);
+    warm = &warmSimulation(tiles);
   } catch (const std::exception& err) {
     state.SkipWithError(err.what());
     return;
   }
-  engine::Simulation& sim = *simulation;
+  engine::Simulation& sim = *warm->sim;
   for (int s = 0; s < kRewarmSteps; ++s) sim.step(0.0);
+  sim.resetStageSeconds();
 
   using Clock = std::chrono::steady_clock;
   double interacting = 0, evaluated = 0, candidate = 0, contact = 0, rebuilds = 0, moved = 0;
@@ -184,11 +204,24 @@ void BM_EngineStep(benchmark::State& state) {
   state.counters["median_step_ms"] = 1e3 * medianStep;
   state.counters["us_per_interacting_pair"] = interacting > 0 ? 1e6 * seconds / interacting : 0;
   state.counters["ns_per_platelet"] = 1e9 * seconds / (steps * n);
+  state.counters["heap_bytes_per_platelet"] = warm->heapPerPlatelet;
+  // Where the step's time went (Simulation::stageSeconds), as fractions of it.
+  const engine::StageSeconds& t = sim.stageSeconds();
+  const double total = t.total() > 0 ? t.total() : 1.0;
+  state.counters["boxes_share"] = t.boxes / total;
+  state.counters["rebuild_share"] = t.rebuild / total;
+  state.counters["serial_share"] = t.serial() / total;
+  state.counters["refits_per_step"] =
+      t.steps > 0 ? static_cast<double>(t.refits) / static_cast<double>(t.steps) : 0.0;
+  state.counters["pairs_share"] = t.pairs / total;
+  state.counters["loads_share"] = t.loads / total;
+  state.counters["motion_share"] = t.motion / total;
+  state.counters["statistics_share"] = t.statistics / total;
   state.SetLabel(std::to_string(static_cast<int>(n)) + " platelets, " + std::to_string(threads) +
                  (threads == 1 ? " thread" : " threads"));
 }
 BENCHMARK(BM_EngineStep)
-    ->ArgsProduct({{1, 2, 4}, {1, 2}})
+    ->ArgsProduct({{1, 2, 4, 8, 16}, {1, 2}})
     ->ArgNames({"tiles", "threads"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()

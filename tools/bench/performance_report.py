@@ -76,7 +76,8 @@ def instruction_table(folder):
 
 
 ENGINE_PREFIX = "BM_EngineStep"
-ENGINE_TARGET_MS = 3.0  # issue 3: one step of the settled 500-platelet assembly, 2 threads
+ENGINE_TARGET_MS = 1.0  # issue 12: one step of the settled 500-platelet assembly, 2 threads
+PAIR_STEP_TARGET_US = 2.0  # issue 12: per interacting pair on one thread, the whole step
 
 
 def load_benchmarks(path):
@@ -116,8 +117,9 @@ OTHER_BEDS = {
 
 def engine_section(rows, title="Engine step (settled assemblies)", description=None,
                    target=True):
-    """Markdown for the bench_engine medians: one row per (N, threads), then the speed-up,
-    the linearity ratio and the target; [] without engine rows."""
+    """The engine-step section: times per step and per pair, memory and stage shares per
+    platelet count and thread count, the linearity and serial-fraction (Amdahl) estimates
+    and the targets of issue 12; [] without engine rows."""
     cases = {}
     for b in rows:
         n = int(round(b.get("platelets", 0)))
@@ -127,54 +129,87 @@ def engine_section(rows, title="Engine step (settled assemblies)", description=N
     if not cases:
         return []
     scale = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}
+    nan = float("nan")
 
     def ms(b):
         return b["real_time"] * scale.get(b.get("time_unit", "ns"), 1e-6)
 
+    sizes = sorted({n for n, _ in cases})
+    tiling = ", ".join(f"{round((n / sizes[0]) ** 0.5)}x{round((n / sizes[0]) ** 0.5)}"
+                       for n in sizes)
     out = [f"## {title}\n"]
     if description:
-        out.append(description + " Tiled laterally 1x1, 2x2 and 4x4 for larger N; 30 warm-up "
+        out.append(description + f" Tiled laterally {tiling} for larger N; 30 warm-up "
                    "steps first; columns as in the section above.\n")
     else:
         out.append("`bench_engine`: `Simulation::step` on a settled state file (quasi-static, "
-                   "paper Table 1 at 0.16 mol/L), tiled laterally 1x1, 2x2 and 4x4 for larger "
+                   f"paper Table 1 at 0.16 mol/L), tiled laterally {tiling} for larger "
                    "N; 30 warm-up steps first. Not pinned: the thread count is set per case "
                    "(`omp_set_num_threads`)"
                    + (f", `OMP_WAIT_POLICY={os.environ['CLAYDEM_ENGINE_WAIT_POLICY']}`"
                       if os.environ.get("CLAYDEM_ENGINE_WAIT_POLICY") else "")
                    + ". *ms/step* is the median over repetitions of the mean step; *median "
-                   "step* is the median single step of a run (robust against other load and "
-                   "without the occasional pair-list rebuild).\n")
+                   "step* is the median single step of a run (robust against other load). "
+                   "*Refit fraction*: steps in which any body's broad-phase box was computed "
+                   "again (per body, once it has moved skin/2). *Heap*: what building the "
+                   "simulation and its warm-up added to the heap (glibc `mallinfo2`), per "
+                   "platelet, its pairs and the broad-phase tree included.\n")
     out.append("| N | threads | median ms/step | median step [ms] | µs per interacting pair "
                "| ns per platelet | interacting pairs | evaluated pairs | candidate pairs "
-               "| rebuild fraction |")
-    out.append("|---|---|---|---|---|---|---|---|---|---|")
+               "| refit fraction | heap [KiB/platelet] |")
+    out.append("|---|---|---|---|---|---|---|---|---|---|---|")
     for (n, threads) in sorted(cases):
         b = cases[(n, threads)]
-        out.append(f"| {n} | {threads} | {ms(b):.3g} | {b.get('median_step_ms', float('nan')):.3g} "
-                   f"| {b.get('us_per_interacting_pair', float('nan')):.3g} "
-                   f"| {b.get('ns_per_platelet', float('nan')):,.0f} "
+        out.append(f"| {n} | {threads} | {ms(b):.3g} | {b.get('median_step_ms', nan):.3g} "
+                   f"| {b.get('us_per_interacting_pair', nan):.3g} "
+                   f"| {b.get('ns_per_platelet', nan):,.0f} "
                    f"| {b.get('interacting_pairs', 0):,.0f} | {b.get('evaluated_pairs', 0):,.0f} "
-                   f"| {b.get('candidate_pairs', 0):,.0f} | {b.get('rebuild_fraction', 0):.3f} |")
+                   f"| {b.get('candidate_pairs', 0):,.0f} | {b.get('rebuild_fraction', 0):.3f} "
+                   f"| {b.get('heap_bytes_per_platelet', nan) / 1024:.2f} |")
     out.append("")
-    sizes = sorted({n for n, _ in cases})
+    # Where a step's time goes on one thread (Simulation::stageSeconds): the serial stages
+    # are the tree's update with the pair-list merge and the statistics.
+    stage_keys = [("boxes_share", "moved bodies, boxes"), ("rebuild_share", "tree and pair list"),
+                  ("pairs_share", "pairs"), ("loads_share", "loads"),
+                  ("motion_share", "motion"), ("statistics_share", "statistics")]
+    one = [n for n in sizes if (n, 1) in cases and "pairs_share" in cases[(n, 1)]]
+    if one:
+        out.append("Share of a step's wall time per stage, one thread (serial: *tree and pair "
+                   "list* and *statistics*; the rest runs in OpenMP loops); the Amdahl "
+                   "estimate S(16) = 1 / (f + (1 - f) / 16) from the serial share f:\n")
+        out.append("| N | " + " | ".join(label for _, label in stage_keys)
+                   + " | serial share f | S(16) |")
+        out.append("|---|" + "---|" * (len(stage_keys) + 2))
+        for n in one:
+            b = cases[(n, 1)]
+            f = b.get("serial_share", nan)
+            amdahl = 1.0 / (f + (1.0 - f) / 16.0)
+            out.append(f"| {n} | " + " | ".join(f"{100 * b.get(k, nan):.2f} %"
+                                                 for k, _ in stage_keys)
+                       + f" | {100 * f:.2f} % | {amdahl:.1f}x |")
+        out.append("")
     speedups = [f"N = {n}: {ms(cases[(n, 1)]) / ms(cases[(n, 2)]):.2f}x" for n in sizes
                 if (n, 1) in cases and (n, 2) in cases]
     if speedups:
         out.append("- 2-thread speed-up (1-thread / 2-thread ms/step): " + ", ".join(speedups) + ".")
-    if len(sizes) > 1:
-        small, large = sizes[0], sizes[-1]
-        ratios = []
-        for threads in sorted({t for _, t in cases}):
-            if (small, threads) in cases and (large, threads) in cases:
-                per_small = ms(cases[(small, threads)]) / small
-                per_large = ms(cases[(large, threads)]) / large
-                ratios.append(f"{per_large / per_small:.2f} on {threads} "
-                              f"thread{'s' if threads > 1 else ''}")
-        if ratios:
-            out.append(f"- Linearity: cost per platelet per step at N = {large} over N = {small}: "
-                       + ", ".join(ratios) + " (1.00 is linear).")
     small = sizes[0]
+    if len(sizes) > 1:
+        for threads in sorted({t for _, t in cases}):
+            if (small, threads) not in cases:
+                continue
+            per_small = ms(cases[(small, threads)]) / small
+            ratios = [f"{n}: {ms(cases[(n, threads)]) / n / per_small:.2f}" for n in sizes[1:]
+                      if (n, threads) in cases]
+            if ratios:
+                out.append(f"- Linearity, {threads} thread{'s' if threads > 1 else ''}: cost per "
+                           f"platelet per step over that at N = {small} (1.00 is linear; issue "
+                           "12: within 1.2): " + ", ".join(ratios) + ".")
+    heaps = [cases[(n, t)].get("heap_bytes_per_platelet") for (n, t) in cases
+             if cases[(n, t)].get("heap_bytes_per_platelet")]
+    if heaps:
+        worst = max(heaps) / 1024
+        out.append(f"- Memory: at most {worst:.2f} KiB per platelet over these sizes (issue 12: "
+                   f"at most 4 KiB): {'meets' if worst <= 4.0 else 'misses'} it.")
     if target and (small, 2) in cases:
         t = ms(cases[(small, 2)])
         verdict = "meets" if t <= ENGINE_TARGET_MS else "misses"
@@ -183,6 +218,11 @@ def engine_section(rows, title="Engine step (settled assemblies)", description=N
         out.append(f"- Target: one step of the settled {small}-platelet assembly on 2 threads, "
                    f"median {t:.3g} ms against at most {ENGINE_TARGET_MS:g} ms: {verdict} it"
                    f"{note}.")
+        if (small, 1) in cases:
+            per_pair = cases[(small, 1)].get("us_per_interacting_pair", nan)
+            verdict = "meets" if per_pair <= PAIR_STEP_TARGET_US else "misses"
+            out.append(f"- Target: at most {PAIR_STEP_TARGET_US:g} µs per interacting pair on one "
+                       f"thread, the whole step included: {per_pair:.3g} µs, {verdict} it.")
     out.append("")
     return out
 

@@ -36,8 +36,8 @@ void limitBodyApproach(const StepView& view, const Configuration& config, std::s
   for (int e = view.bodyPairStart[i]; e < view.bodyPairStart[i + 1]; ++e) {
     const int entry = view.bodyPairs[static_cast<std::size_t>(e)];
     const std::size_t k = static_cast<std::size_t>(entry >> 1);
-    const PairResult& r = view.pairOut[k];
-    if (!r.evaluated) continue;
+    if (!view.pairOut[k].evaluated) continue;
+    const PairBlockInput& r = view.pairBlock[k];
     const PairRecord& rec = view.pairs[k];
     const double pairK = view.library
                              .pairContact(config.templateIds[static_cast<std::size_t>(rec.body1)],

@@ -22,6 +22,7 @@
 #include "engine/core/simulation_params.hpp"
 #include "engine/core/walls.hpp"
 #include "physics/laws/wall_contact.hpp"
+#include "physics/stiffness_patch.hpp"
 
 namespace claydem::engine {
 
@@ -35,6 +36,9 @@ struct StepView {
   const BodyLoads& loads;
   const std::vector<PairRecord>& pairs;
   const std::vector<PairResult>& pairOut;
+  // Pair k's closest points and stiffness patch, for the block relaxations only (empty for
+  // the others).
+  const std::vector<PairBlockInput>& pairBlock;
   const std::vector<int>& bodyPairStart;  // CSR: body i's pairs are bodyPairs[start[i]..start[i+1])
   const std::vector<int>& bodyPairs;      // k * 2 + (0: the body is pair k's body 1, 1: body 2)
   const std::vector<PerWall<physics::WallContactForce>>& wallOut;

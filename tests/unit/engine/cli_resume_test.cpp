@@ -16,7 +16,9 @@
 //    resuming gives the unguarded run's files.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <random>
+#include <thread>
 
 #include "support/checkpoint/run_folder.hpp"
 
@@ -39,9 +41,12 @@ class CliResume : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     reference_ = freshDir("resume_reference");
+    const auto start = std::chrono::steady_clock::now();
     ASSERT_EQ(runCli({"run", kRun, "--out", reference_.string(), "--threads", "1", "--quiet"},
                      fs::temp_directory_path() / "claydem_resume_reference.log"),
               0);
+    referenceSeconds_ =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   static void TearDownTestSuite() { fs::remove_all(reference_); }
 
@@ -72,13 +77,20 @@ class CliResume : public ::testing::Test {
   }
 
   static fs::path reference_;
+  static double referenceSeconds_;  // wall time of the whole reference run
   fs::path dir_, log_;
 };
 fs::path CliResume::reference_;
+double CliResume::referenceSeconds_ = 0;
 
 TEST_F(CliResume, KilledAtRandomMomentsAndResumedGivesTheSameFiles) {
   std::mt19937 random(20261214);  // seeded: the same moments on every run of the test
-  std::uniform_int_distribution<int> shortDelay(0, 30), anyDelay(50, 400);
+  // "Any" moment: a fraction of the reference run's wall time, so that on a fast machine
+  // as on a loaded one the kill falls inside the resumed run (which has at least two thirds
+  // of the run left) rather than after its end (fixed delays of 50-400 ms outlasted the
+  // whole 0.2 s run on a quiet machine).
+  std::uniform_int_distribution<int> shortDelay(0, 30);
+  std::uniform_real_distribution<double> anyFraction(0.05, 0.5);
   struct Kill {
     const char* waitFor;  // a file that must exist first ("" : none)
     bool compression;     // then wait until the checkpoint is in compression
@@ -111,8 +123,12 @@ TEST_F(CliResume, KilledAtRandomMomentsAndResumedGivesTheSameFiles) {
         std::this_thread::sleep_for(std::chrono::microseconds(500));
       }
     }
-    std::this_thread::sleep_for(
-        std::chrono::milliseconds(k.anyDelay ? anyDelay(random) : shortDelay(random)));
+    if (k.anyDelay) {
+      std::this_thread::sleep_for(
+          std::chrono::duration<double>(anyFraction(random) * referenceSeconds_));
+    } else {
+      std::this_thread::sleep_for(std::chrono::milliseconds(shortDelay(random)));
+    }
     ::kill(pid, SIGKILL);
     const int status = waitFor(pid);
     if (status == 1000 + SIGKILL) {
