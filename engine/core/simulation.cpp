@@ -153,7 +153,7 @@ namespace {
 // grown to the exact size is reallocated, and its fresh pages faulted in, on every step that
 // adds a pair (a fifth of a 32,000-platelet step, 2026-12-24).
 template <typename T>
-void growExactly(std::vector<T>& v, std::size_t size) {
+void resizeWithHeadroom(std::vector<T>& v, std::size_t size) {
   if (size > v.capacity()) v.reserve(size + size / 16);
   v.resize(size);
 }
@@ -207,7 +207,7 @@ void Simulation::editPairList(const std::vector<std::pair<int, int>>& before,
   // Insertion: grow, then merge from the back, so that no record is moved twice.
   if (!come.empty()) {
     const std::size_t old = pairs_.size();
-    growExactly(pairs_, old + come.size());
+    resizeWithHeadroom(pairs_, old + come.size());
     std::size_t read = old, add = come.size(), write = pairs_.size();
     while (add > 0) {
       --write;
@@ -270,8 +270,8 @@ void Simulation::rebuildPairs() {
     mergePairList(tree_.overlappingPairs());
   }
   // Every result is written by computePairs() before it is read: no initialisation needed.
-  growExactly(pairOut_, pairs_.size());
-  growExactly(pairBlock_, usesPatches() ? pairs_.size() : 0);
+  resizeWithHeadroom(pairOut_, pairs_.size());
+  resizeWithHeadroom(pairBlock_, usesPatches() ? pairs_.size() : 0);
 
   // CSR lists: each body's pairs in increasing k.
   bodyPairStart_.assign(n + 1, 0);
@@ -571,14 +571,12 @@ void Simulation::step(double topWallStep) {
   };
   findRefits();
   const bool rebuilt = !refit_.empty();
+  if (rebuilt) refitBoxes();
+  lap(times.boxes);
   if (rebuilt) {
-    refitBoxes();
-    lap(times.boxes);
     rebuildPairs();
     ++times.rebuilds;
     times.refits += static_cast<long long>(refit_.size());
-  } else {
-    lap(times.boxes);
   }
   lap(times.rebuild);
   computePairs();

@@ -126,7 +126,8 @@ class Simulation {
   // computed again (all at the first step; then those with a point moved more than skin/2
   // since their box was computed, movedSinceBox), refitBoxes() computes them at the bodies'
   // poses now, rebuildPairs() updates the tree and the pair list: every pair of intersecting
-  // boxes, the old records merged in (histories and caches survive).
+  // boxes, the refitted bodies' changed pairs edited in (all merged after a full rebuild),
+  // the old records kept (histories and caches survive).
   double movedSinceBox(std::size_t body) const;  // bound on any point's displacement [nm]
   geometry::Aabb boxAt(std::size_t body) const;  // the box at motion_.boxPosition/Orientation
   void findRefits();
