@@ -18,11 +18,13 @@
 #include <functional>
 #include <initializer_list>
 #include <limits>
+#include <sstream>
 #include <string_view>
 #include <utility>
 
 #include "engine/config/config_sections.hpp"
 #include "engine/output/state_files.hpp"
+#include "engine/protocol/generation.hpp"
 #include "geometry/templates.hpp"
 
 namespace claydem::engine {
@@ -427,7 +429,7 @@ void readPlatelets(const YAML::Node& node, PlateletsConfig& platelets, Diagnosti
 
 void readBox(const YAML::Node& node, BoxConfig& box, Diagnostics& diagnostics) {
   diagnostics.checkKeys(node, "box",
-                        {"initial_void_ratio", "lateral_size", "seed", "min_initial_gap",
+                        {"initial_void_ratio", "lateral_size", "lateral", "seed", "min_initial_gap",
                          "wall_friction", "initial_state"});
   if (!isMapOrAbsent(node)) return;
   SectionReader reader(node, "box", diagnostics);
@@ -439,6 +441,39 @@ void readBox(const YAML::Node& node, BoxConfig& box, Diagnostics& diagnostics) {
                   "must be >= 0");
   reader.quantity("wall_friction", Dimension::Dimensionless, box.wallFriction, nonNegative,
                   "must be >= 0");
+  if (const std::optional<std::string> lateral =
+          diagnostics.choice(node, "lateral", "box", {"walls", "periodic"}, "walls")) {
+    box.periodic = *lateral == "periodic";
+  }
+}
+
+// box.lateral: periodic needs a cell wider than periodicMinimumWidth (engine/assembly): the
+// generated box (lateral_size, or automatic) or the state's. Reported at the key.
+void checkPeriodicWidth(const YAML::Node& box, const ScenarioConfig& config,
+                        Diagnostics& diagnostics) {
+  if (!config.box.periodic) return;
+  const std::vector<geometry::Prism> templates = plateletTemplates(config.platelets);
+  double largestRadius = 0;
+  for (const geometry::Prism& prism : templates)
+    largestRadius = std::max(largestRadius, prism.boundingRadius());
+  const double needed =
+      periodicMinimumWidth(largestRadius, config.interaction.cutoff, config.integrator.skin);
+  double width =
+      config.box.lateralSize > 0 ? config.box.lateralSize : automaticLateralSize(templates);
+  std::string what = config.box.lateralSize > 0 ? "box.lateral_size" : "the automatic lateral size";
+  if (!config.box.initialState.empty()) {
+    const Result<Configuration> state = readStateFile(config.box.initialState);
+    if (!state) return;  // reported by readInitialState
+    width = std::min(state.value().box.size().x(), state.value().box.size().y());
+    what = "the box of box.initial_state";
+  }
+  if (width > needed) return;
+  std::ostringstream message;
+  message << "periodic needs a cell wider than 4 R_b + 2 cut-off + 4 skin = " << needed / 1000.0
+          << " um (R_b = " << largestRadius / 1000.0 << " um, the largest bounding radius), but "
+          << what << " is " << width / 1000.0 << " um";
+  diagnostics.rejectValue(box, "lateral", "box", message.str(),
+                          "walls, or a larger box.lateral_size");
 }
 
 // box.initial_state: a state file of SPEC 12 to start from, checked here so that a bad one is
@@ -839,6 +874,8 @@ std::optional<ScenarioConfig> scenarioConfigFromYaml(const YAML::Node& root,
   if (diagnostics.items().size() == errorsBefore) {
     readInitialState(findKey(root, "platelets"), findKey(root, "box"), path, config, diagnostics);
   }
+  if (diagnostics.items().size() == errorsBefore)
+    checkPeriodicWidth(findKey(root, "box"), config, diagnostics);
 
   if (diagnostics.items().size() != errorsBefore) return std::nullopt;
   return config;
@@ -922,6 +959,7 @@ YAML::Node describeScenario(const ScenarioConfig& config) {
   box["seed"] = std::to_string(b.seed);
   box["min_initial_gap"] = lengthText(b.minInitialGap);
   box["wall_friction"] = shortest(b.wallFriction);
+  box["lateral"] = b.periodic ? "periodic" : "walls";
   box["initial_state"] = b.initialState.empty() ? std::string(kNone) : b.initialState;
   root["box"] = box;
 

@@ -13,7 +13,7 @@
 //                thickness): [{polygon: [[x, y], ...], polygon_unit: nm, thickness: 40 nm,
 //                weight: 1}, ...]
 // box:           {initial_void_ratio: 21.0, lateral_size: auto | "2.4 um", seed: 1,
-//                 min_initial_gap: 20 nm, wall_friction: 0,
+//                 min_initial_gap: 20 nm, wall_friction: 0, lateral: walls | periodic,
 //                 initial_state: none | run/states/sedimentation.csv}
 // medium, interaction: as for `claydem pair` (engine/config/config_sections.hpp)
 // integrator:    {mode: quasi_static | dynamic, relaxation: capped | block | fire |
@@ -77,6 +77,10 @@ struct BoxConfig {
   unsigned long long seed = 1;     // random generator seed for positions, orientations, templates
   double minInitialGap = 20.0;     // smallest solid-solid and solid-wall gap at generation [nm]
   double wallFriction = 0.0;       // platelet-wall Coulomb friction (SPEC 9: 0, lubricated)
+  // box.lateral: false (`walls`, the default): four side walls; true (`periodic`): x and y
+  // periodic, walls only at the floor and the top (docs/engine.md, "Periodic lateral
+  // boundaries"). The cell must be wider than periodicMinimumWidth.
+  bool periodic = false;
   // A state file of SPEC 12 (states/NAME.csv of a run) to start from instead of a generated
   // cloud: its platelets, orientations and walls. Empty: generate. Stored as an absolute path
   // (a relative one is relative to the scenario file's folder); checked when the scenario is

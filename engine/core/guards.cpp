@@ -176,7 +176,7 @@ std::optional<GuardViolation> findOutsideBox(const Simulation& sim, const GuardP
   const Box& box = sim.box();
   for (std::size_t i = 0; i < c.size(); ++i) {
     const Vec3& x = c.positions[i];
-    for (int w = 0; w < 6; ++w) {
+    for (int w = box.periodic ? 4 : 0; w < 6; ++w) {  // periodic: no side walls
       const int axis = w / 2;
       const bool upper = w % 2 == 1;
       const double face = upper ? box.upper[axis] : box.lower[axis];

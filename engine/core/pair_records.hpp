@@ -33,13 +33,16 @@ struct PairResult {
 };
 
 // What the block relaxations (block, fire) read of an evaluated pair besides its result,
-// kept beside the results only by them (about 270 bytes a pair, and most candidate pairs are
+// kept beside the results only by them (about 300 bytes a pair, and most candidate pairs are
 // never evaluated): the closest points (each on its body's surface) and the unit normal from
 // body 2 towards body 1, for the approach limiter; the stiffness patch, for the block masses
 // (physics/stiffness_patch.hpp).
 struct PairBlockInput {
   Vec3 pointOn1 = Vec3::Zero(), pointOn2 = Vec3::Zero(), normal = Vec3::UnitZ();
   physics::StiffnessPatch patch;
+  // Periodic: the shift of body 2's image the pair was evaluated with (the points and the
+  // patch lie beside body 1; body 2 sees them shifted back by it). Zero otherwise.
+  Vec3 image2 = Vec3::Zero();
 };
 
 }  // namespace claydem::engine

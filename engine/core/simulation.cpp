@@ -44,6 +44,9 @@ Simulation::Simulation(std::vector<geometry::Prism> templates, Configuration ini
                                   std::to_string(library_.size()));
     }
   }
+  config_.box.periodic = params_.walls && params_.periodic;
+  if (n > 0) checkPeriodicCell();  // (an empty configuration is one to restore a checkpoint into)
+  for (Vec3& x : config_.positions) config_.box.wrap(x);
   motion_.resize(n, usesPatches());
   boxes_.resize(n);
   loads_.resize(n);
@@ -84,6 +87,24 @@ Simulation::Simulation(std::vector<geometry::Prism> templates, Configuration ini
     }
     dt_ = 0.1 * 2.0 * std::sqrt(minMass / maxStiffness);
   }
+}
+
+void Simulation::checkPeriodicCell() const {
+  if (!config_.box.periodic) return;
+  // Each pair is evaluated with one image of its second body, the one nearest the first
+  // (Box::minimumImage of the centroids): the only one within reach in a cell this wide.
+  double largestRadius = 0;
+  for (int t = 0; t < library_.size(); ++t)
+    largestRadius = std::max(largestRadius, library_[t].boundingRadius);
+  const double needed =
+      periodicMinimumWidth(largestRadius, params_.interaction.cutoff, params_.integrator.skin);
+  const Vec3 size = config_.box.size();
+  if (std::min(size.x(), size.y()) > needed) return;
+  std::ostringstream msg;
+  msg << "box.lateral: periodic needs a box wider than 4 R_b + 2 cut-off + 4 skin = " << needed
+      << " nm (R_b " << largestRadius << " nm, the largest bounding radius), got " << size.x()
+      << " x " << size.y() << " nm";
+  throw std::invalid_argument(msg.str());
 }
 
 bool Simulation::usesPatches() const {
@@ -229,27 +250,35 @@ void Simulation::rebuildPairs() {
   // The tree's updates in body order, from the boxes of refitBoxes().
   for (const int i : refit_) tree_.set(i, boxes_[static_cast<std::size_t>(i)]);
 
-  // The candidates: every pair of intersecting boxes. After a full rebuild from the tree's
-  // self-collision; otherwise the old pairs of bodies that kept their boxes, and each refitted
+  // The candidates: every pair of intersecting boxes (periodic: of a box and another's
+  // image). After a full rebuild from the tree's self-collision (periodic: every body's
+  // query); otherwise the old pairs of bodies that kept their boxes, and each refitted
   // body's query (a pair of two refitted bodies found by the lower one's query), edited into
   // the list in place.
-  if (refit_.size() != n) {
+  const bool full = refit_.size() == n;
+  if (!full || config_.box.periodic) {
     std::vector<std::vector<int>> hits(refit_.size());
     const long long count = static_cast<long long>(refit_.size());
 #pragma omp parallel for schedule(dynamic, 4)
     for (long long kk = 0; kk < count; ++kk) {
       const std::size_t k = static_cast<std::size_t>(kk);
-      tree_.overlapping(boxes_[static_cast<std::size_t>(refit_[k])], hits[k]);
+      overlappingImages(boxes_[static_cast<std::size_t>(refit_[k])], hits[k]);
     }
     std::vector<std::pair<int, int>> found;
     for (std::size_t k = 0; k < refit_.size(); ++k) {
       const int i = refit_[k];
       for (const int j : hits[k]) {
-        if (j == i || (movedFlag_[static_cast<std::size_t>(j)] && j < i)) continue;
+        // A pair of two refitted bodies is found by the lower one's query.
+        if (j == i || ((full || movedFlag_[static_cast<std::size_t>(j)]) && j < i)) continue;
         found.emplace_back(std::min(i, j), std::max(i, j));
       }
     }
     std::sort(found.begin(), found.end());
+    if (full) {
+      mergePairList(found);
+      indexPairs();
+      return;
+    }
     // The refitted bodies' pairs as they were: the same set means the same list (the usual
     // case: a box moves on and still meets the same neighbours), and nothing is rebuilt.
     std::vector<std::pair<int, int>> before;
@@ -269,6 +298,30 @@ void Simulation::rebuildPairs() {
   } else {
     mergePairList(tree_.overlappingPairs());
   }
+  indexPairs();
+}
+
+void Simulation::overlappingImages(const geometry::Aabb& box, std::vector<int>& out) const {
+  tree_.overlapping(box, out);
+  if (!config_.box.periodic) return;
+  // The images of the other boxes, shifted by (sx Lx, sy Ly): those meeting `box` are the
+  // boxes meeting `box` shifted the other way. Most of these queries end at the tree's root.
+  thread_local std::vector<int> image;
+  const Vec3 period = config_.box.size();
+  for (int sx = -1; sx <= 1; ++sx) {
+    for (int sy = -1; sy <= 1; ++sy) {
+      if (sx == 0 && sy == 0) continue;
+      const Vec3 shift(sx * period.x(), sy * period.y(), 0.0);
+      tree_.overlapping(geometry::Aabb{box.lower - shift, box.upper - shift}, image);
+      out.insert(out.end(), image.begin(), image.end());
+    }
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+}
+
+void Simulation::indexPairs() {
+  const std::size_t n = config_.size();
   // Every result is written by computePairs() before it is read: no initialisation needed.
   resizeWithHeadroom(pairOut_, pairs_.size());
   resizeWithHeadroom(pairBlock_, usesPatches() ? pairs_.size() : 0);
@@ -320,7 +373,11 @@ void Simulation::computePairs() {
     const PlateletTemplate& t1 = library_[config_.templateIds[i]];
     const PlateletTemplate& t2 = library_[config_.templateIds[j]];
     const Pose pose1 = config_.pose(i);
-    const Pose pose2 = config_.pose(j);
+    Pose pose2 = config_.pose(j);
+    // Periodic: body 2's image nearest body 1 (the constructor's width check makes it the only
+    // one within reach); the pair is then evaluated exactly as one inside the cell.
+    const Vec3 image2 = imageShift(pose1.position, pose2.position);
+    pose2.position += image2;
     const geometry::ClosestPoints closest =
         geometry::prismClosestPoints(*t1.hull, pose1, *t2.hull, pose2, &rec.gjk);
     if (!closest.valid) {
@@ -369,6 +426,7 @@ void Simulation::computePairs() {
       block.pointOn2 = closest.pointOn2;
       block.normal = closest.normal;
       block.patch = f.patch;
+      block.image2 = image2;
     }
   }
   pairCounts_ = {evaluated, interacting, contacts};
@@ -584,6 +642,8 @@ void Simulation::step(double topWallStep) {
   gatherLoads();
   lap(times.loads);
   moveBodies();
+  if (config_.box.periodic)
+    for (Vec3& x : config_.positions) config_.box.wrap(x);
   lap(times.motion);
   reduceStatistics(topWallStep);
   stats_.rebuilt = rebuilt;
@@ -608,8 +668,9 @@ std::vector<PairSample> Simulation::pairSamples() const {
     // the positions before the step.
     const std::size_t a = static_cast<std::size_t>(s.body1);
     const std::size_t b = static_cast<std::size_t>(s.body2);
-    s.branch = (config_.positions[a] - motion_.lastDisplacement[a]) -
-               (config_.positions[b] - motion_.lastDisplacement[b]);
+    // Periodic: the branch across the boundary, to the image the pair was evaluated with.
+    s.branch = config_.box.minimumImage((config_.positions[a] - motion_.lastDisplacement[a]) -
+                                        (config_.positions[b] - motion_.lastDisplacement[b]));
     out.push_back(s);
   }
   return out;
@@ -627,7 +688,10 @@ std::vector<WallSample> Simulation::wallSamples() const {
       s.wall = wallIndex(w);
       s.force = f.force;
       s.point = f.point;
-      s.centroid = config_.positions[i] - motion_.lastDisplacement[i];
+      // The centroid's image next to the contact point (a body that crossed a periodic
+      // boundary in the step was wrapped after its forces were computed).
+      s.centroid = f.point + config_.box.minimumImage(config_.positions[i] -
+                                                      motion_.lastDisplacement[i] - f.point);
       out.push_back(s);
     }
   }

@@ -120,6 +120,9 @@ class Simulation {
   void restoreState(checkpoint::ByteReader& in);
 
  private:
+  // Periodic (params.periodic): throws std::invalid_argument unless the cell is wider than
+  // periodicMinimumWidth (engine/assembly/configuration.hpp).
+  void checkPeriodicCell() const;
   // Only the block relaxations (block, fire) read stiffness patches and block masses.
   bool usesPatches() const;
   // The stages of step(). The broad phase: findRefits() lists the bodies whose box must be
@@ -138,6 +141,15 @@ class Simulation {
   // The list edited in place: the refitted bodies' pairs `before` replaced by `after`.
   void editPairList(const std::vector<std::pair<int, int>>& before,
                     const std::vector<std::pair<int, int>>& after);
+  // Every body whose box (or, periodic, one of its images) intersects `box`, sorted.
+  void overlappingImages(const geometry::Aabb& box, std::vector<int>& out) const;
+  // The results' sizes and the CSR lists, after the pair list changed.
+  void indexPairs();
+  // Periodic: what to add to body 2's centroid x2 for its image nearest body 1's x1 (zero
+  // otherwise).
+  Vec3 imageShift(const Vec3& x1, const Vec3& x2) const {
+    return config_.box.minimumImage(x2 - x1) - (x2 - x1);
+  }
   void computePairs();
   void gatherLoads();
   void moveBodies();

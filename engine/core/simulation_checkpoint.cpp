@@ -254,7 +254,9 @@ void Simulation::restoreState(checkpoint::ByteReader& in) {
   }
   c.box.lower = in.vec3();
   c.box.upper = in.vec3();
+  c.box.periodic = params_.walls && params_.periodic;  // from the scenario, not the payload
   config_ = std::move(c);
+  if (n > 0) checkPeriodicCell();
   motion_.velocity = readVec3s(in, n, "velocities");
   motion_.angularVelocity = readVec3s(in, n, "angular velocities");
   motion_.angularMomentum = readVec3s(in, n, "angular momenta");

@@ -15,6 +15,8 @@ struct SimulationParams {
   double inertialDensity = 1650e-6;  // [ag/nm^3]
   double wallFriction = 0;
   bool walls = true;  // false: an unbounded cloud (the dynamic-mode tests)
+  // box.lateral: periodic: no side walls, x and y periodic (Box::periodic); needs walls.
+  bool periodic = false;
 };
 
 }  // namespace claydem::engine

@@ -1,5 +1,7 @@
 #include "engine/core/walls.hpp"
 
+#include <limits>
+
 namespace claydem::engine {
 
 const char* toString(Wall w) {
@@ -40,7 +42,8 @@ BodyWallLoads evaluateBodyWalls(const Box& box, const std::vector<Vec3>& world,
   for (const Wall w : kWalls) {
     const physics::WallPlane plane = wallPlane(box, w);
     physics::WallContactForce& f = out[w];
-    const double bound = plane.distance(centroid) - boundingRadius;
+    const double bound = wallExists(box, w) ? plane.distance(centroid) - boundingRadius
+                                            : std::numeric_limits<double>::infinity();
     if (bound > reach) {
       f = physics::WallContactForce{};
       f.gap = bound;  // a lower bound

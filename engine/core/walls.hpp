@@ -34,6 +34,9 @@ struct PerWall {
 // The wall's plane with its unit normal pointing into the box.
 physics::WallPlane wallPlane(const Box& box, Wall w);
 
+// False for the four side walls of a periodic box (box.lateral: periodic), which do not exist.
+inline bool wallExists(const Box& box, Wall w) { return !box.periodic || wallAxis(w) == 2; }
+
 // One body's contacts with the walls this step.
 struct BodyWallLoads {
   Vec3 force = Vec3::Zero(), torque = Vec3::Zero();  // on the body, torque about its centroid
@@ -43,7 +46,8 @@ struct BodyWallLoads {
 
 // Evaluates the wall contacts of one body with world vertices `world` and centroid `centroid`:
 // walls farther than `reach` from its bounding sphere are skipped (their output records that
-// lower bound on the gap and their history is cleared). `lastStep` is the body's motion over
+// lower bound on the gap and their history is cleared), and so are the side walls of a
+// periodic box (gap: infinite). `lastStep` is the body's motion over
 // the last step (the shear spring's increment).
 BodyWallLoads evaluateBodyWalls(const Box& box, const std::vector<Vec3>& world,
                                 const Vec3& centroid, double boundingRadius, double reach,

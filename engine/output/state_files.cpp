@@ -4,11 +4,13 @@
 // bit for bit.
 #include "engine/output/state_files.hpp"
 
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
@@ -312,18 +314,44 @@ Result<Configuration> parseStateCsv(const std::string& text) {
 
 std::string paraviewPolyData(const std::vector<geometry::Prism>& templates,
                              const Configuration& config) {
+  // What is drawn: every platelet, and in a periodic box each image of a platelet that
+  // crosses a side of the cell, shifted by a period into it (so the cell looks filled).
+  struct Drawn {
+    std::size_t k;
+    Vec3 shift;
+  };
+  std::vector<Drawn> drawn;
   std::size_t pointCount = 0;
   std::size_t cellCount = 0;
   for (std::size_t k = 0; k < config.size(); ++k) {
-    const int n = templateOf(templates, config, k).edgeCount();
-    pointCount += 2 * n;
-    cellCount += n + 2;
+    const geometry::Prism& prism = templateOf(templates, config, k);
+    std::array<std::vector<double>, 2> shifts{std::vector<double>{0.0}, std::vector<double>{0.0}};
+    if (config.box.periodic) {
+      const Pose pose = config.pose(k);
+      Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+      for (const Vec3& v : prism.vertices()) {
+        lo = lo.cwiseMin(pose.toWorld(v));
+        hi = hi.cwiseMax(pose.toWorld(v));
+      }
+      for (int a = 0; a < 2; ++a) {
+        const double period = config.box.upper[a] - config.box.lower[a];
+        if (lo[a] < config.box.lower[a]) shifts[a].push_back(period);
+        if (hi[a] > config.box.upper[a]) shifts[a].push_back(-period);
+      }
+    }
+    for (const double sx : shifts[0]) {
+      for (const double sy : shifts[1]) {
+        drawn.push_back({k, Vec3(sx, sy, 0.0)});
+        pointCount += 2 * prism.edgeCount();
+        cellCount += prism.edgeCount() + 2;
+      }
+    }
   }
 
-  std::string points, connectivity, offsets, plateletIds, templateIds, inclinations;
+  std::string points, connectivity, offsets, plateletIds, templateIds, inclinations, images;
   std::size_t offset = 0;  // running end of the connectivity list
   std::vector<std::size_t> face;
-  const auto addFace = [&](std::size_t k, const std::string& inclination) {
+  const auto addFace = [&](std::size_t k, const std::string& inclination, bool image) {
     for (const std::size_t id : face) append(connectivity, std::to_string(id), " ");
     connectivity.back() = '\n';
     offset += face.size();
@@ -331,13 +359,15 @@ std::string paraviewPolyData(const std::vector<geometry::Prism>& templates,
     append(plateletIds, std::to_string(k), "\n");
     append(templateIds, std::to_string(config.templateIds[k]), "\n");
     append(inclinations, inclination, "\n");
+    images += image ? "1\n" : "0\n";
   };
   std::size_t base = 0;  // first point of the current platelet
-  for (std::size_t k = 0; k < config.size(); ++k) {
+  for (const auto& [k, shift] : drawn) {
     const geometry::Prism& prism = templateOf(templates, config, k);
     const Pose pose = config.pose(k);
+    const bool image = !shift.isZero();
     for (const Vec3& v : prism.vertices()) {
-      const Vec3 world = pose.toWorld(v) / units::kMetre;
+      const Vec3 world = (pose.toWorld(v) + shift) / units::kMetre;
       append(points, formatShort(world.x()), " ", formatShort(world.y()), " ",
              formatShort(world.z()), "\n");
     }
@@ -346,17 +376,17 @@ std::string paraviewPolyData(const std::vector<geometry::Prism>& templates,
     // Bottom facet (outward -z): the counter-clockwise polygon reversed.
     face.clear();
     for (std::size_t i = 0; i < n; ++i) face.push_back(base + n - 1 - i);
-    addFace(k, inclination);
+    addFace(k, inclination, image);
     // Top facet (outward +z): the polygon's own order.
     face.clear();
     for (std::size_t i = 0; i < n; ++i) face.push_back(base + n + i);
-    addFace(k, inclination);
+    addFace(k, inclination, image);
     // Lateral face of edge i -> j: (e, 0) x (0, 0, t) = t (e_y, -e_x, 0), the outward normal
     // of a counter-clockwise polygon's edge e.
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t j = (i + 1) % n;
       face = {base + i, base + j, base + n + j, base + n + i};
-      addFace(k, inclination);
+      addFace(k, inclination, image);
     }
     base += 2 * n;
   }
@@ -385,6 +415,8 @@ std::string paraviewPolyData(const std::vector<geometry::Prism>& templates,
          "</DataArray>\n");
   append(out, "<DataArray type=\"Float64\" Name=\"inclination_deg\" format=\"ascii\">\n",
          inclinations, "</DataArray>\n");
+  append(out, "<DataArray type=\"Int32\" Name=\"image\" format=\"ascii\">\n", images,
+         "</DataArray>\n");
   out += "</CellData>\n</Piece>\n</PolyData>\n</VTKFile>\n";
   return out;
 }

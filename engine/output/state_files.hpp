@@ -41,11 +41,13 @@ Result<std::string> readRunFile(const std::string& path);
 Result<Configuration> readStateFile(const std::string& path);
 
 // The platelets as polyhedra in VTK's XML PolyData format (.vtp, ASCII): every face of every
-// prism as a polygon, cell data "platelet" (id), "template" and "inclination_deg"; lengths in
-// metres. ParaView opens it directly. Platelet k with n edges owns 2n points (its vertices()
-// in that order) and n + 2 cells: the bottom facet, the top facet, then the lateral faces
-// i -> i + 1; every face's vertices run counter-clockwise seen from outside (right-hand rule
-// gives the outward normal). Throws std::out_of_range for an unknown template id.
+// prism as a polygon, cell data "platelet" (id), "template", "inclination_deg" and "image"
+// (1 for the periodic image of a platelet that crosses a side of a periodic cell, drawn after
+// it, shifted by a period into the cell; 0 otherwise); lengths in metres. ParaView opens it
+// directly. Platelet k with n edges owns 2n points (its vertices() in that order) and n + 2 cells:
+// the bottom facet, the top facet, then the lateral faces i -> i + 1; every face's vertices run
+// counter-clockwise seen from outside (right-hand rule gives the outward normal). Throws
+// std::out_of_range for an unknown template id.
 std::string paraviewPolyData(const std::vector<geometry::Prism>& templates,
                              const Configuration& config);
 // A ParaView collection (.pvd) listing (time value, file) pairs, so a run's states play as

@@ -1,6 +1,7 @@
 // Generation of the initial cloud (paper 2.5, SPEC 10) by random sequential insertion: each
 // platelet in turn draws an orientation and a centroid until it lies at least minGap inside
-// every wall and at least minGap from every platelet already placed.
+// every wall and at least minGap from every platelet already placed (periodic lateral
+// boundaries: from every periodic image of them, with walls only at the floor and the top).
 //
 // Generator: xoshiro256** (Blackman and Vigna, "Scrambled linear pseudorandom number
 // generators", ACM TOMS 47 (2021), doi:10.1145/3460772), seeded with splitmix64 as its
@@ -55,7 +56,9 @@ struct Placed {
 // whose centroid lies in it, in placement order.
 class Grid {
  public:
-  Grid(const Vec3& size, double minCell, std::size_t maxCells) {
+  // periodic: x and y wrap around (the cells next to the last are the first).
+  Grid(const Vec3& size, double minCell, std::size_t maxCells, bool periodic)
+      : periodic_(periodic) {
     for (int k = 0; k < 3; ++k) {
       n_[k] = std::max<long long>(1, static_cast<long long>(std::floor(size[k] / minCell)));
     }
@@ -88,10 +91,27 @@ class Grid {
   template <class F>
   bool forNeighbours(const Vec3& x, F&& visit) const {
     const auto c = cellOf(x);
-    for (long long iz = std::max(0LL, c[2] - 1); iz <= std::min(n_[2] - 1, c[2] + 1); ++iz) {
-      for (long long iy = std::max(0LL, c[1] - 1); iy <= std::min(n_[1] - 1, c[1] + 1); ++iy) {
-        for (long long ix = std::max(0LL, c[0] - 1); ix <= std::min(n_[0] - 1, c[0] + 1); ++ix) {
-          for (int index : cells_[flat(ix, iy, iz)]) {
+    std::array<std::array<long long, 3>, 3> cells{};
+    std::array<int, 3> count{};
+    for (int k = 0; k < 3; ++k) {
+      if (periodic_ && k < 2 && n_[k] < 3) {
+        // Fewer than three cells around: every one is a neighbour, each visited once.
+        for (long long i = 0; i < n_[k]; ++i) cells[k][static_cast<std::size_t>(count[k]++)] = i;
+        continue;
+      }
+      for (long long i = c[k] - 1; i <= c[k] + 1; ++i) {
+        long long cell = i;
+        if (periodic_ && k < 2) cell = (i + n_[k]) % n_[k];
+        if (cell < 0 || cell >= n_[k]) continue;
+        cells[k][static_cast<std::size_t>(count[k]++)] = cell;
+      }
+    }
+    for (int a = 0; a < count[2]; ++a) {
+      for (int b = 0; b < count[1]; ++b) {
+        for (int d = 0; d < count[0]; ++d) {
+          for (int index : cells_[flat(cells[0][static_cast<std::size_t>(d)],
+                                       cells[1][static_cast<std::size_t>(b)],
+                                       cells[2][static_cast<std::size_t>(a)])]) {
             if (!visit(index)) return false;
           }
         }
@@ -101,6 +121,7 @@ class Grid {
   }
 
  private:
+  bool periodic_ = false;
   std::size_t flat(long long ix, long long iy, long long iz) const {
     return static_cast<std::size_t>((iz * n_[1] + iy) * n_[0] + ix);
   }
@@ -119,6 +140,19 @@ bool farEnough(const Placed& a, const Placed& b, double minGap) {
   if (std::abs(b.normal.dot(offset)) - b.halfThickness - a.boundingRadius >= minGap) return true;
   const geometry::PrismGjkResult gjk = geometry::prismGjk(*a.prism, a.pose, *b.prism, b.pose);
   return gjk.status == geometry::PrismGjkStatus::kSeparated && gjk.points.distance >= minGap;
+}
+
+// The same against every lateral image of b (b shifted by (sx Lx, sy Ly), |s| <= 1: with both
+// centroids in the cell and a reach below the period, no other image can come within reach).
+bool farEnoughPeriodic(const Placed& a, const Placed& b, double minGap, const Vec3& period) {
+  for (int sx = -1; sx <= 1; ++sx) {
+    for (int sy = -1; sy <= 1; ++sy) {
+      Placed image = b;
+      image.pose.position += Vec3(sx * period.x(), sy * period.y(), 0.0);
+      if (!farEnough(a, image, minGap)) return false;
+    }
+  }
+  return true;
 }
 
 std::string validate(const std::vector<geometry::Prism>& templates, const GenerationParams& p) {
@@ -232,12 +266,21 @@ Result<Configuration> generateAssembly(const std::vector<geometry::Prism>& templ
   const double height = (1.0 + params.voidRatio) * solidVolume / (lateral * lateral);
   config.box.lower = Vec3::Zero();
   config.box.upper = Vec3(lateral, lateral, height);
+  config.box.periodic = params.periodic;
   const Vec3 size = config.box.size();
 
   double largestRadius = 0;
   for (const auto& prism : templates)
     largestRadius = std::max(largestRadius, prism.boundingRadius());
-  Grid grid(size, 2.0 * largestRadius + gap, 8 * static_cast<std::size_t>(count) + 64);
+  if (params.periodic && !(lateral > 2.0 * largestRadius + gap)) {
+    std::ostringstream out;
+    out << "generation: a periodic box must be wider than two bounding radii plus the minimum "
+           "gap ("
+        << 2.0 * largestRadius + gap << " nm), got " << lateral << " nm";
+    return Result<Configuration>::failure(out.str());
+  }
+  Grid grid(size, 2.0 * largestRadius + gap, 8 * static_cast<std::size_t>(count) + 64,
+            params.periodic);
 
   std::vector<Placed> placed;
   placed.reserve(count);
@@ -259,29 +302,36 @@ Result<Configuration> generateAssembly(const std::vector<geometry::Prism>& templ
         lo = lo.cwiseMin(r);
         hi = hi.cwiseMax(r);
       }
-      // Centroid range keeping every vertex at least gap inside the walls.
-      const Vec3 from = Vec3::Constant(gap) - lo;
-      const Vec3 to = size - Vec3::Constant(gap) - hi;
+      // Centroid range keeping every vertex at least gap inside the walls (periodic: the
+      // floor and the top only; x and y anywhere in the cell).
+      Vec3 from = Vec3::Constant(gap) - lo;
+      Vec3 to = size - Vec3::Constant(gap) - hi;
+      if (params.periodic) {
+        from.head<2>().setZero();
+        to.head<2>() = size.head<2>();
+      }
       if ((to - from).minCoeff() < 0) continue;
       Placed candidate;
       candidate.pose.position = from + u.cwiseProduct(to - from);
       candidate.pose.orientation = q;
+      if (params.periodic) config.box.wrap(candidate.pose.position);  // u < 1, but rounding
       // The walls again, with the vertices as Pose::toWorld computes them (rounding).
       bool inside = true;
       for (const Vec3& v : prism.vertices()) {
         const Vec3 w = candidate.pose.toWorld(v);
-        if ((w.array() < gap).any() || ((size - w).array() < gap).any()) {
-          inside = false;
-          break;
-        }
+        for (int k = params.periodic ? 2 : 0; k < 3 && inside; ++k)
+          inside = !(w[k] < gap) && !(size[k] - w[k] < gap);
+        if (!inside) break;
       }
       if (!inside) continue;
       candidate.normal = q * Vec3::UnitZ();
       candidate.boundingRadius = prism.boundingRadius();
       candidate.halfThickness = prism.halfThickness();
       candidate.prism = &prism;
-      const bool free = grid.forNeighbours(
-          candidate.pose.position, [&](int j) { return farEnough(placed[j], candidate, gap); });
+      const bool free = grid.forNeighbours(candidate.pose.position, [&](int j) {
+        return params.periodic ? farEnoughPeriodic(placed[j], candidate, gap, size)
+                               : farEnough(placed[j], candidate, gap);
+      });
       if (!free) continue;
       grid.insert(candidate.pose.position, i);
       placed.push_back(candidate);

@@ -23,6 +23,9 @@ struct GenerationParams {
   double lateralSize = 0;   // square cross-section side [nm]; 0: automatic
   std::uint64_t seed = 1;
   double minGap = 20.0;  // smallest solid-solid and solid-wall distance [nm]
+  // box.lateral: periodic: no side walls; centroids uniform over the cell in x and y, gaps
+  // to every periodic image of the platelets already placed.
+  bool periodic = false;
   int maxAttemptsPerPlatelet = 20000;
   // Draw weights, one per template (a custom platelets.templates); empty: every template
   // equally likely, drawn as always (so that a seed's paper cloud does not change).

@@ -324,6 +324,7 @@ Configuration Run::initialConfiguration(const std::vector<geometry::Prism>& pris
   gen.lateralSize = config_.box.lateralSize;
   gen.seed = config_.box.seed;
   gen.minGap = config_.box.minInitialGap;
+  gen.periodic = config_.box.periodic;
   gen.templateWeights = templateWeights(config_.platelets);
   Result<Configuration> cloud = generateAssembly(prisms, gen);
   if (!cloud) throw std::runtime_error("generation: " + cloud.error());
@@ -920,6 +921,7 @@ SimulationParams simulationParams(const ScenarioConfig& config) {
   p.buoyantDensity = config.platelets.buoyantDensity;
   p.inertialDensity = config.platelets.inertialDensity;
   p.wallFriction = config.box.wallFriction;
+  p.periodic = config.box.periodic;
   return p;
 }
 

@@ -98,6 +98,7 @@ inline std::string compareScenarios(const engine::ScenarioConfig& a,
   c.same("box.seed", a.box.seed, b.box.seed);
   c.same("box.min_initial_gap", a.box.minInitialGap, b.box.minInitialGap);
   c.same("box.wall_friction", a.box.wallFriction, b.box.wallFriction);
+  c.same("box.lateral", a.box.periodic, b.box.periodic);
   c.same("box.initial_state", a.box.initialState, b.box.initialState);
   c.same("medium.temperature", a.medium.temperature, b.medium.temperature);
   c.same("medium.concentration", a.medium.ionDensity, b.medium.ionDensity);

@@ -55,9 +55,12 @@ Mat6 bodyStiffness(const StepView& view, std::size_t i, const Vec3& centroid) {
   for (int e = view.bodyPairStart[i]; e < view.bodyPairStart[i + 1]; ++e) {
     const int entry = view.bodyPairs[static_cast<std::size_t>(e)];
     const PairResult& r = view.pairOut[static_cast<std::size_t>(entry >> 1)];
-    if (r.evaluated)
-      addStiffnessPatch(k, view.pairBlock[static_cast<std::size_t>(entry >> 1)].patch, centroid,
-                        load, (entry & 1) ? -1.0 : 1.0);
+    if (!r.evaluated) continue;
+    // The patch lies beside body 1; body 2 is seen at its image there (periodic).
+    const PairBlockInput& block = view.pairBlock[static_cast<std::size_t>(entry >> 1)];
+    const bool second = (entry & 1) != 0;
+    addStiffnessPatch(k, block.patch, second ? Vec3(centroid + block.image2) : centroid, load,
+                      second ? -1.0 : 1.0);
   }
   return k;
 }

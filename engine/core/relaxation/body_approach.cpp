@@ -23,6 +23,7 @@ void limitBodyApproach(const StepView& view, const Configuration& config, std::s
   if (view.params.walls) {
     const double wallK = view.wallContact[static_cast<std::size_t>(templateId)].normalStiffness;
     for (const Wall wall : kWalls) {
+      if (!wallExists(view.box, wall)) continue;
       const physics::WallPlane plane = wallPlane(view.box, wall);
       if (plane.distance(c) - tmpl.boundingRadius > dm + ic.freeStep) continue;
       ApproachPlane a;
@@ -46,8 +47,8 @@ void limitBodyApproach(const StepView& view, const Configuration& config, std::s
     ApproachPlane a;
     const bool second = (entry & 1) != 0;
     a.normal = second ? Vec3(-r.normal) : r.normal;
-    a.point = second ? r.pointOn1 : r.pointOn2;
-    a.share = 0.5;  // both bodies move
+    a.point = second ? Vec3(r.pointOn1 - r.image2) : r.pointOn2;  // beside this body
+    a.share = 0.5;                                                // both bodies move
     a.landing = load / pairK;
     planes.push_back(a);
   }

@@ -208,6 +208,69 @@ TEST(GenerationTest, NoPlateletCloserThanMinGapToAnotherOrToAWall) {
   EXPECT_LT(smallest, 10 * gap);  // the cloud is dense enough for neighbours to come close
 }
 
+// box.lateral: periodic: centroids anywhere in the cell along x and y, the floor and top
+// gaps kept, and no platelet closer than minGap to any periodic image of another (brute force
+// over the nine lateral images); platelets do cross the cell's sides (the check is not
+// vacuous), and the draws are those of the walled cloud (same templates, same orientations).
+TEST(GenerationTest, PeriodicCloudHasNoOverlapAcrossTheBoundary) {
+  GenerationParams params;
+  params.count = 200;
+  params.seed = 4;
+  params.voidRatio = 12.0;
+  params.periodic = true;
+  const Configuration config = generate(params);
+  ASSERT_EQ(config.size(), 200u);
+  EXPECT_TRUE(config.box.periodic);
+  const double gap = params.minGap;
+  const Vec3 size = config.box.size();
+  int straddling = 0, closeAcross = 0;
+  for (std::size_t i = 0; i < config.size(); ++i) {
+    const auto& pi = templates()[config.templateIds[i]];
+    const Vec3& x = config.positions[i];
+    EXPECT_TRUE(x.x() >= 0 && x.x() < size.x() && x.y() >= 0 && x.y() < size.y()) << i;
+    bool crosses = false;
+    for (const Vec3& v : pi.vertices()) {
+      const Vec3 w = config.pose(i).toWorld(v);
+      EXPECT_GE(w.z(), gap) << "platelet " << i;
+      EXPECT_GE(size.z() - w.z(), gap) << "platelet " << i;
+      crosses = crosses || w.x() < 0 || w.x() > size.x() || w.y() < 0 || w.y() > size.y();
+    }
+    straddling += crosses ? 1 : 0;
+    for (std::size_t j = i + 1; j < config.size(); ++j) {
+      const auto& pj = templates()[config.templateIds[j]];
+      for (int sx = -1; sx <= 1; ++sx) {
+        for (int sy = -1; sy <= 1; ++sy) {
+          Pose image = config.pose(j);
+          image.position += Vec3(sx * size.x(), sy * size.y(), 0.0);
+          if ((image.position - x).norm() > pi.boundingRadius() + pj.boundingRadius() + gap)
+            continue;
+          if (sx != 0 || sy != 0) ++closeAcross;
+          const geometry::PrismGjkResult r = geometry::prismGjk(pi, config.pose(i), pj, image);
+          ASSERT_EQ(r.status, geometry::PrismGjkStatus::kSeparated) << i << " " << j;
+          EXPECT_GE(r.points.distance, gap) << i << " " << j << " image " << sx << " " << sy;
+        }
+      }
+    }
+  }
+  EXPECT_GT(straddling, 10);
+  EXPECT_GT(closeAcross, 10);
+  GenerationParams walled = params;
+  walled.periodic = false;
+  const Configuration w = generate(walled);
+  EXPECT_EQ(w.templateIds, config.templateIds);
+  EXPECT_FALSE(w.box.periodic);
+}
+
+TEST(GenerationTest, APeriodicCellNarrowerThanAPlateletFails) {
+  GenerationParams params;
+  params.count = 3;
+  params.periodic = true;
+  params.lateralSize = 900.0;  // below two bounding radii plus the gap
+  const Result<Configuration> r = generateAssembly(templates(), params);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().find("periodic"), std::string::npos) << r.error();
+}
+
 TEST(GenerationTest, TemplatesAreDrawnRoughlyUniformly) {
   GenerationParams params;
   params.count = 4500;

@@ -39,6 +39,7 @@ void expectSame(const ScenarioConfig& a, const ScenarioConfig& b) {
   EXPECT_EQ(a.box.seed, b.box.seed);
   EXPECT_EQ(a.box.minInitialGap, b.box.minInitialGap);
   EXPECT_EQ(a.box.wallFriction, b.box.wallFriction);
+  EXPECT_EQ(a.box.periodic, b.box.periodic);
   EXPECT_EQ(a.box.initialState, b.box.initialState);
 
   EXPECT_EQ(a.medium.temperature, b.medium.temperature);
@@ -494,6 +495,27 @@ TEST_F(ScenarioFile, DlvoScaleIsANonNegativeNumber) {
       << errors;
 }
 
+// box.lateral: walls (default) or periodic; a periodic cell narrower than the width rule
+// (engine/assembly/configuration.hpp: 4 R_b + 2 cut-off + 4 skin, ~2.2 um for the paper's
+// templates) is refused at the key, whether the width is given or automatic (3.8 um here).
+TEST_F(ScenarioFile, BoxLateralIsWallsOrPeriodicInACellWideEnough) {
+  EXPECT_FALSE(load("box: {}\n")->box.periodic);
+  const std::optional<ScenarioConfig> periodic = load("box: {lateral: periodic}\n");
+  ASSERT_TRUE(periodic.has_value()) << errors;
+  EXPECT_TRUE(periodic->box.periodic);
+  expectSame(roundTrip(*periodic), *periodic);
+  EXPECT_TRUE(load("box: {lateral: walls, lateral_size: 1 um}\n").has_value()) << errors;
+  EXPECT_FALSE(load("box: {lateral: sideways}\n"));
+  EXPECT_NE(errors.find("s.yaml:1:16: box.lateral:"), std::string::npos) << errors;
+  EXPECT_NE(errors.find("periodic"), std::string::npos) << errors;
+  EXPECT_FALSE(load("box: {lateral: periodic, lateral_size: 2 um}\n"));
+  EXPECT_NE(errors.find("s.yaml:1:16: box.lateral: periodic needs a cell wider than"),
+            std::string::npos)
+      << errors;
+  EXPECT_NE(errors.find("box.lateral_size is 2 um"), std::string::npos) << errors;
+  EXPECT_TRUE(load("box: {lateral: periodic, lateral_size: 2.4 um}\n").has_value()) << errors;
+}
+
 // box.initial_state: a state file of SPEC 12, relative to the scenario's folder, checked on
 // loading; the count follows it and the resolved scenario keeps the absolute path.
 TEST_F(ScenarioFile, InitialStateIsCheckedWhenTheScenarioIsLoaded) {
@@ -560,13 +582,13 @@ TEST_F(ScenarioFile, FileThatIsNotAScenario) {
   EXPECT_FALSE(load("platelets: {count: 5\n"));
   EXPECT_NE(errors.find("s.yaml:2:1: YAML syntax error"), std::string::npos) << errors;
   EXPECT_FALSE(load("platelets: 5\nbox: [1]\npltelets: {}\n"));
-  EXPECT_EQ(
-      errors,
-      "s.yaml:3:1: pltelets: unknown key 'pltelets' (did you mean 'platelets'?)\n"
-      "s.yaml:1:12: platelets: must be a map of keys, got \"5\" (expected keys count, "
-      "templates, area_um2, thickness, buoyant_density, inertial_density)\n"
-      "s.yaml:2:6: box: must be a map of keys, got a list (expected keys "
-      "initial_void_ratio, lateral_size, seed, min_initial_gap, wall_friction, initial_state)\n");
+  EXPECT_EQ(errors,
+            "s.yaml:3:1: pltelets: unknown key 'pltelets' (did you mean 'platelets'?)\n"
+            "s.yaml:1:12: platelets: must be a map of keys, got \"5\" (expected keys count, "
+            "templates, area_um2, thickness, buoyant_density, inertial_density)\n"
+            "s.yaml:2:6: box: must be a map of keys, got a list (expected keys "
+            "initial_void_ratio, lateral_size, lateral, seed, min_initial_gap, wall_friction, "
+            "initial_state)\n");
 }
 
 TEST(ScenarioDescription, DefaultsWithUnits) {

@@ -15,6 +15,7 @@
 #include "engine/core/simulation.hpp"
 #include "geometry/prism_distance.hpp"
 #include "geometry/templates.hpp"
+#include "support/pair_list_checks.hpp"
 
 namespace claydem::engine {
 namespace {
@@ -33,14 +34,12 @@ Configuration lattice(const std::vector<geometry::Prism>& prisms, std::vector<Ve
   for (int a = 0; a < 3; ++a) {
     for (int b = 0; b < 3; ++b) {
       for (int k = 0; k < 3; ++k) {
-        c.templateIds.push_back(static_cast<int>(c.templateIds.size() % prisms.size()));
-        c.positions.emplace_back(600.0 * a + 40.0 * u(rng), 600.0 * b + 40.0 * u(rng),
-                                 (thickness + 25.0) * k);
-        const Vec3 axis(u(rng), u(rng), 0.0);
-        c.orientations.push_back(Quat(Eigen::AngleAxisd(0.01 * u(rng), axis.normalized())) *
-                                 Quat(Eigen::AngleAxisd(3.0 * u(rng), Vec3::UnitZ())));
-        velocity.emplace_back(1.5 * u(rng), 1.5 * u(rng), 1.5 * u(rng));
-        spin.emplace_back(1e-5 * u(rng), 1e-5 * u(rng), 2e-4 * u(rng));
+        Vec3 x;
+        x.x() = 600.0 * a + 40.0 * u(rng);  // one draw per statement: a fixed order
+        x.y() = 600.0 * b + 40.0 * u(rng);
+        x.z() = (thickness + 25.0) * k;
+        testing_support::addFlyingPlatelet(c, static_cast<int>(c.size() % prisms.size()), x, rng,
+                                           1.5, 1.5, velocity, spin);
       }
     }
   }
@@ -51,14 +50,8 @@ TEST(SimulationBroadPhase, EveryPairWithinTheCutOffIsEvaluatedWithIncrementalRef
   const std::vector<geometry::Prism> prisms = geometry::paperTemplates();
   std::vector<Vec3> velocity, spin;
   const Configuration start = lattice(prisms, velocity, spin);
-  SimulationParams params;
+  SimulationParams params = testing_support::freeFlightParams();  // ~0.3 nm per step
   params.walls = false;
-  params.integrator.gravity = 0;
-  params.integrator.mode = IntegratorMode::Dynamic;
-  params.integrator.timeStep = 0.1;    // [ns]: up to ~0.3 nm per step
-  params.medium.surfacePotential = 0;  // free flight but for contacts
-  params.interaction.skipVdwFrom = 0;
-  params.interaction.skipVdwTo = 0.5 * 3.14159265358979323846;
   Simulation sim(prisms, start, params);
   for (std::size_t i = 0; i < start.size(); ++i) {
     sim.velocities()[i] = velocity[i];
@@ -88,16 +81,9 @@ TEST(SimulationBroadPhase, EveryPairWithinTheCutOffIsEvaluatedWithIncrementalRef
         if (!near) continue;
         ++nearPairSteps;
         everNear.emplace(static_cast<int>(i), static_cast<int>(j));
-        bool found = false;
-        for (std::size_t k = 0; k < pairs.size(); ++k) {
-          if (pairs[k].body1 == static_cast<int>(i) && pairs[k].body2 == static_cast<int>(j)) {
-            EXPECT_TRUE(sim.pairResults()[k].evaluated)
-                << "step " << s << ": pair (" << i << ", " << j << ") within the cut-off";
-            found = true;
-          }
-        }
-        ASSERT_TRUE(found) << "step " << s << ": pair (" << i << ", " << j
-                           << ") within the cut-off is missing from the list";
+        ASSERT_TRUE(
+            testing_support::listedAndEvaluated(sim, static_cast<int>(i), static_cast<int>(j)))
+            << "step " << s;
       }
     }
   }

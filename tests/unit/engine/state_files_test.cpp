@@ -344,6 +344,44 @@ std::size_t attribute(const std::string& xml, const std::string& name) {
   return std::stoul(xml.substr(at + name.size() + 2));
 }
 
+// A periodic box (box.lateral: periodic): a platelet crossing one side is drawn twice, one
+// crossing a corner four times, each image shifted by a period (cell data image = 1); one
+// inside the cell once. Without periodicity nothing is repeated.
+TEST(ParaviewPolyData, PeriodicImagesOfPlateletsCrossingTheSides) {
+  const std::vector<geometry::Prism> templates = geometry::paperTemplates();
+  Configuration config;
+  config.box.lower = Vec3::Zero();
+  config.box.upper = Vec3(3000.0, 3000.0, 2000.0);
+  config.box.periodic = true;
+  config.templateIds = {0, 0, 0};
+  config.orientations = {Quat::Identity(), Quat::Identity(), Quat::Identity()};
+  config.positions = {Vec3(1500.0, 1500.0, 100.0), Vec3(2900.0, 1500.0, 200.0),
+                      Vec3(100.0, 2950.0, 300.0)};
+  const std::size_t cells = templates[0].edgeCount() + 2, points = 2 * templates[0].edgeCount();
+  const std::string xml = paraviewPolyData(templates, config);
+  ASSERT_EQ(attribute(xml, "NumberOfPolys"), 7 * cells);
+  ASSERT_EQ(attribute(xml, "NumberOfPoints"), 7 * points);
+  const std::vector<double> platelet = dataArray(xml, "platelet");
+  const std::vector<double> image = dataArray(xml, "image");
+  ASSERT_EQ(image.size(), 7 * cells);
+  std::vector<int> copies(3, 0), images(3, 0);
+  for (std::size_t c = 0; c < image.size(); c += cells) {
+    ++copies[static_cast<std::size_t>(platelet[c])];
+    images[static_cast<std::size_t>(platelet[c])] += image[c] == 1.0 ? 1 : 0;
+  }
+  EXPECT_EQ(copies, (std::vector<int>{1, 2, 4}));
+  EXPECT_EQ(images, (std::vector<int>{0, 1, 3}));
+  // Platelet 1's image lies one period to the left: its points' x are the original's - L.
+  const std::vector<double> xyz = dataArray(xml, "Points");
+  for (std::size_t p = 0; p < points; ++p) {
+    // (ParaView coordinates are written to 9 digits.)
+    EXPECT_NEAR(xyz[3 * (2 * points + p)], xyz[3 * (points + p)] - 3000e-9, 1e-14);
+    EXPECT_EQ(xyz[3 * (2 * points + p) + 2], xyz[3 * (points + p) + 2]);
+  }
+  config.box.periodic = false;
+  EXPECT_EQ(attribute(paraviewPolyData(templates, config), "NumberOfPolys"), 3 * cells);
+}
+
 TEST(ParaviewPolyData, EveryPrismAsOutwardFaces) {
   const std::vector<geometry::Prism> templates = geometry::paperTemplates();
   const Configuration config = randomConfiguration(12, 7);
