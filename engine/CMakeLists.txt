@@ -5,6 +5,7 @@ add_library(claydem_engine
   config/config_sections.cpp
   config/pair_config.cpp
   config/scenario_config.cpp
+  config/population_config.cpp
   observe/observables.cpp
   output/atomic_file.cpp
   output/state_files.cpp

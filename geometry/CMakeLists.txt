@@ -4,6 +4,7 @@ add_library(claydem_geometry
   convex_polygon.cpp
   prism.cpp
   templates.cpp
+  population.cpp
   polygon_clip.cpp
   pair_frame.cpp
   bands.cpp

@@ -28,17 +28,21 @@ double paperTemplateAspectRatio(int id) {
   return kAspectRatio[id];
 }
 
-std::vector<Prism> paperTemplates(const TemplateSpec& spec) {
-  if (!(std::isfinite(spec.area) && spec.area > 0)) {
-    throw std::invalid_argument("template area must be finite and > 0 nm^2, got " +
-                                std::to_string(spec.area));
-  }
+ConvexPolygon unitOctagon() {
   std::vector<Vec2> circle;
   for (int k = 0; k < 8; ++k) {
     const double angle = 2.0 * std::numbers::pi * k / 8.0;
     circle.emplace_back(std::cos(angle), std::sin(angle));
   }
-  const ConvexPolygon octagon = ConvexPolygon::create(circle).value();
+  return ConvexPolygon::create(circle).value();
+}
+
+std::vector<Prism> paperTemplates(const TemplateSpec& spec) {
+  if (!(std::isfinite(spec.area) && spec.area > 0)) {
+    throw std::invalid_argument("template area must be finite and > 0 nm^2, got " +
+                                std::to_string(spec.area));
+  }
+  const ConvexPolygon octagon = unitOctagon();
 
   std::vector<Prism> out;
   out.reserve(kTemplateCount);

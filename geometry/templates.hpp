@@ -21,4 +21,8 @@ std::vector<Prism> paperTemplates(const TemplateSpec& spec = {});
 // Aspect ratio of the template with the given id (1.0 for id 0).
 double paperTemplateAspectRatio(int id);
 
+// The base octagon: the 8 points at angles 2 pi k / 8 on the unit circle, first on +x (its x-
+// and y-extents are both exactly 2).
+ConvexPolygon unitOctagon();
+
 }  // namespace claydem::geometry

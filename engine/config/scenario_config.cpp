@@ -22,6 +22,7 @@
 #include <utility>
 
 #include "engine/config/config_sections.hpp"
+#include "engine/config/population_config.hpp"
 #include "engine/output/state_files.hpp"
 #include "geometry/templates.hpp"
 
@@ -394,14 +395,26 @@ void readTemplateShapes(const YAML::Node& list, PlateletsConfig& platelets,
 }
 
 void readPlatelets(const YAML::Node& node, PlateletsConfig& platelets, Diagnostics& diagnostics) {
-  diagnostics.checkKeys(
-      node, "platelets",
-      {"count", "templates", "area_um2", "thickness", "buoyant_density", "inertial_density"});
+  diagnostics.checkKeys(node, "platelets",
+                        {"count", "templates", "population", "area_um2", "thickness",
+                         "buoyant_density", "inertial_density"});
   if (!isMapOrAbsent(node)) return;
   SectionReader reader(node, "platelets", diagnostics);
   reader.integer("count", platelets.count, 1, kMaxCount, "500");
   const YAML::Node templates = findKey(node, "templates");
-  if (templates.IsSequence()) {
+  if (const YAML::Node population = findKey(node, "population"); population.IsDefined()) {
+    // Drawn into `shapes` once box.seed is known (resolvePopulation).
+    platelets.templates = "custom";
+    platelets.population = readPopulation(population, diagnostics);
+    for (const char* key : {"templates", "area_um2", "thickness"}) {
+      if (findKey(node, key).IsDefined()) {
+        diagnostics.rejectValue(node, key, "platelets",
+                                "cannot be given with platelets.population, which draws its "
+                                "own templates with their sizes",
+                                "templates, area_um2 and thickness, or population");
+      }
+    }
+  } else if (templates.IsSequence()) {
     readTemplateShapes(templates, platelets, diagnostics);
     // The custom shapes carry their own sizes: the paper set's keys would silently do nothing.
     for (const char* key : {"area_um2", "thickness"}) {
@@ -489,7 +502,7 @@ void readInitialState(const YAML::Node& platelets, const YAML::Node& box,
       diagnostics.add(node, key,
                       "the state's run has other templates (" + json.string() +
                           ") than this scenario: give platelets.templates, area_um2 and "
-                          "thickness as in that run",
+                          "thickness (or population) as in that run",
                       expected);
       return;
     }
@@ -739,6 +752,54 @@ std::string wallTimeText(double seconds) {
                    });
 }
 
+// platelets.population as population_config.cpp reads it, every length exact in nm or um.
+YAML::Node describePopulation(const geometry::PopulationSpec& spec) {
+  const auto flowList = [](std::initializer_list<std::string> items) {
+    YAML::Node list(YAML::NodeType::Sequence);
+    list.SetStyle(YAML::EmitterStyle::Flow);
+    for (const std::string& item : items) list.push_back(item);
+    return list;
+  };
+  YAML::Node node(YAML::NodeType::Map);
+  const geometry::DiameterDistribution& d = spec.diameter;
+  YAML::Node diameter(YAML::NodeType::Map);
+  diameter.SetStyle(YAML::EmitterStyle::Flow);
+  diameter["distribution"] = std::string(toString(d.law));
+  if (d.law == geometry::DiameterLaw::LogNormal) {
+    diameter["median"] = lengthText(d.median);
+    diameter["sigma_ln"] = shortest(d.sigmaLn);
+    diameter["min"] = lengthText(d.min);
+    diameter["max"] = lengthText(d.max);
+  } else {
+    YAML::Node diameters = flowList({}), fractions = flowList({});
+    for (const double value : d.diameters) diameters.push_back(lengthText(value));
+    for (const double value : d.fractions) fractions.push_back(shortest(value));
+    diameter["diameters"] = diameters;
+    diameter["fractions"] = fractions;
+  }
+  node["diameter"] = diameter;
+  node["aspect_ratio"] = flowList({shortest(spec.minAspectRatio), shortest(spec.maxAspectRatio)});
+  const geometry::ThicknessLaw& t = spec.thickness;
+  if (t.powerLaw) {
+    YAML::Node law(YAML::NodeType::Map);
+    law.SetStyle(YAML::EmitterStyle::Flow);
+    law["reference_thickness"] = lengthText(t.reference);
+    law["reference_diameter"] = lengthText(t.referenceDiameter);
+    law["exponent"] = shortest(t.exponent);
+    node["thickness"] = law;
+  } else {
+    node["thickness"] = lengthText(t.reference);
+  }
+  node["shape"] = std::string(toString(spec.shape));
+  if (spec.shape == geometry::PopulationShape::RandomConvex) {
+    node["vertices"] =
+        flowList({std::to_string(spec.minVertices), std::to_string(spec.maxVertices)});
+  }
+  node["templates"] = std::to_string(spec.templateCount);
+  node["seed"] = std::to_string(spec.seed);
+  return node;
+}
+
 }  // namespace
 
 const char* toString(IntegratorMode mode) {
@@ -826,6 +887,8 @@ std::optional<ScenarioConfig> scenarioConfigFromYaml(const YAML::Node& root,
   readScenario(findKey(root, "scenario"), config, diagnostics);
   readPlatelets(findKey(root, "platelets"), config.platelets, diagnostics);
   readBox(findKey(root, "box"), config.box, diagnostics);
+  // After box: a population's seed defaults to box.seed.
+  resolvePopulation(findKey(root, "platelets"), config, diagnostics);
   config.medium = readMedium(findKey(root, "medium"), "medium", diagnostics);
   config.interaction = readInteraction(findKey(root, "interaction"), "interaction", diagnostics);
   readIntegrator(findKey(root, "integrator"), config.integrator, diagnostics);
@@ -878,7 +941,10 @@ YAML::Node describeScenario(const ScenarioConfig& config) {
   const PlateletsConfig& p = config.platelets;
   YAML::Node platelets(YAML::NodeType::Map);
   platelets["count"] = std::to_string(p.count);
-  if (p.templates == "custom") {
+  if (p.population) {
+    // The distribution, not its draw: reading it back draws bitwise the same shapes.
+    platelets["population"] = describePopulation(*p.population);
+  } else if (p.templates == "custom") {
     // Every vertex in nm with 17 significant digits: read back to the same double.
     YAML::Node list(YAML::NodeType::Sequence);
     for (const TemplateShape& shape : p.shapes) {

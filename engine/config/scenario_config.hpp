@@ -12,6 +12,17 @@
 //                templates may instead be a list of custom shapes (then no area_um2 or
 //                thickness): [{polygon: [[x, y], ...], polygon_unit: nm, thickness: 40 nm,
 //                weight: 1}, ...]
+//                or, instead of templates, area_um2 and thickness, a size distribution
+//                (engine/config/population_config.hpp):
+//                population: {diameter: {distribution: lognormal, median: 0.9 um,
+//                             sigma_ln: 0.5, min: 0.1 um, max: 4 um}
+//                             | {distribution: table, diameters: [0.5 um, 1 um],
+//                                fractions: [0.4, 0.6]},
+//                             aspect_ratio: [1.0, 1.4],
+//                             thickness: 40 nm | {reference_thickness: 40 nm,
+//                                reference_diameter: 0.9 um, exponent: 1},
+//                             shape: octagon | random_convex, vertices: [6, 12],
+//                             templates: 64, seed: box.seed}
 // box:           {initial_void_ratio: 21.0, lateral_size: auto | "2.4 um", seed: 1,
 //                 min_initial_gap: 20 nm, wall_friction: 0,
 //                 initial_state: none | run/states/sedimentation.csv}
@@ -43,6 +54,7 @@
 
 #include "engine/config/yaml_diagnostics.hpp"
 #include "engine/core/guards.hpp"
+#include "geometry/population.hpp"
 #include "geometry/prism.hpp"
 #include "physics/medium.hpp"
 #include "physics/pair_interaction.hpp"
@@ -63,6 +75,10 @@ struct PlateletsConfig {
   int count = 500;                    // N_p (paper: 500), 1 .. 1e6
   std::string templates = "paper";    // "paper" (SPEC 2: 9 octagons) or "custom" (`shapes`)
   std::vector<TemplateShape> shapes;  // the custom set; empty for "paper"
+  // platelets.population (issue 13): the size distribution the custom set was drawn from
+  // (templates "custom", `shapes` its draw, each of weight 1); resolved.yaml writes this
+  // instead of the shapes. Its seed is resolved (box.seed when not given).
+  std::optional<geometry::PopulationSpec> population;
   // Planar area of every template [nm^2] (paper 2.4: 0.64 um^2).
   double area = 0.64 * (units::kMicrometre * units::kMicrometre);
   double thickness = 40.0;  // [nm] (0.04 um)

@@ -24,8 +24,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-int runCli(const std::string& args) {
-  const std::string command = std::string(CLAYDEM_CLI_PATH) + " " + args + " > /dev/null 2>&1";
+// The exit status; the error stream goes to `errors` (default: nowhere).
+int runCli(const std::string& args, const std::string& errors = "/dev/null") {
+  const std::string command =
+      std::string(CLAYDEM_CLI_PATH) + " " + args + " > /dev/null 2> " + errors;
   const int raw = std::system(command.c_str());
   return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
 }
@@ -285,6 +287,55 @@ TEST(CliRunInput, BadInputAndOccupiedFolderAreRefused) {
   EXPECT_EQ(slurp(dir / "summary.json"), "{}\n");
   fs::remove_all(dir);
   fs::remove(bad);
+}
+
+// platelets.population end to end (issue 13): templates.json holds the drawn set and
+// resolved.yaml the population, which run again draws the same templates; a bad population is
+// refused with its file and line and exit status 2 before anything is written.
+TEST(CliRunPopulation, DrawnTemplatesAreWrittenAndResolvedYamlDrawsThemAgain) {
+  const fs::path dir = freshDir("population"), again = freshDir("population_again");
+  const fs::path scenario =
+      fs::temp_directory_path() / ("claydem_population_" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(scenario)
+      << "platelets:\n"
+         "  count: 6\n"
+         "  population:\n"
+         "    diameter: {distribution: table, diameters: [0.5 um, 0.8 um], fractions: [1, 2]}\n"
+         "    shape: random_convex\n"
+         "    templates: 5\n"
+         "box: {seed: 4, lateral_size: 3 um}\n"
+         "sedimentation: {max_steps: 20, record_every: 10}\n"
+         "compression: none\n"
+         "output: {paraview: false}\n";
+  ASSERT_EQ(runCli("run " + scenario.string() + " --out " + dir.string()), 0);
+  const std::string templates = slurp(dir / "templates.json");
+  std::size_t ids = 0;
+  for (std::size_t at = templates.find("\"id\""); at != std::string::npos;
+       at = templates.find("\"id\"", at + 1)) {
+    ++ids;
+  }
+  EXPECT_EQ(ids, 5u) << templates;
+  EXPECT_NE(slurp(dir / "resolved.yaml").find("population:"), std::string::npos);
+  ASSERT_EQ(runCli("run " + (dir / "resolved.yaml").string() + " --out " + again.string()), 0);
+  EXPECT_EQ(slurp(again / "templates.json"), templates);
+
+  const fs::path errors = fs::temp_directory_path() /
+                          ("claydem_population_errors_" + std::to_string(::getpid()) + ".txt");
+  const fs::path refused = freshDir("population_bad");
+  std::ofstream(scenario) << "platelets:\n"
+                             "  population:\n"
+                             "    diameter: {distribution: lognormal, median: 0.9 um,\n"
+                             "               sigma_ln: -0.5, min: 0.1 um, max: 4 um}\n";
+  EXPECT_EQ(runCli("run " + scenario.string() + " --out " + refused.string(), errors.string()), 2);
+  EXPECT_NE(slurp(errors).find(scenario.string() +
+                               ":4:26: platelets.population.diameter.sigma_ln: must be >= 0"),
+            std::string::npos)
+      << slurp(errors);
+  EXPECT_FALSE(fs::exists(refused));
+  fs::remove_all(dir);
+  fs::remove_all(again);
+  fs::remove(scenario);
+  fs::remove(errors);
 }
 
 }  // namespace

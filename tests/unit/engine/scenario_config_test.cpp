@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 
 #include "engine/config/config_sections.hpp"
 #include "engine/output/state_files.hpp"
@@ -30,6 +31,7 @@ void expectSame(const ScenarioConfig& a, const ScenarioConfig& b) {
     EXPECT_EQ(a.platelets.shapes[k].thickness, b.platelets.shapes[k].thickness);
     EXPECT_EQ(a.platelets.shapes[k].weight, b.platelets.shapes[k].weight);
   }
+  EXPECT_EQ(a.platelets.population, b.platelets.population);
   EXPECT_EQ(a.platelets.area, b.platelets.area);
   EXPECT_EQ(a.platelets.thickness, b.platelets.thickness);
   EXPECT_EQ(a.platelets.buoyantDensity, b.platelets.buoyantDensity);
@@ -564,7 +566,7 @@ TEST_F(ScenarioFile, FileThatIsNotAScenario) {
       errors,
       "s.yaml:3:1: pltelets: unknown key 'pltelets' (did you mean 'platelets'?)\n"
       "s.yaml:1:12: platelets: must be a map of keys, got \"5\" (expected keys count, "
-      "templates, area_um2, thickness, buoyant_density, inertial_density)\n"
+      "templates, population, area_um2, thickness, buoyant_density, inertial_density)\n"
       "s.yaml:2:6: box: must be a map of keys, got a list (expected keys "
       "initial_void_ratio, lateral_size, seed, min_initial_gap, wall_friction, initial_state)\n");
 }
@@ -750,6 +752,169 @@ TEST_F(ScenarioFile, BadCustomTemplatesAreReportedAtTheirLines) {
       << errors;
   load("platelets: {templates: hexagons}\n");
   EXPECT_NE(errors.find("platelets.templates"), std::string::npos) << errors;
+}
+
+}  // namespace
+}  // namespace claydem::engine
+
+namespace claydem::engine {
+namespace {
+
+// platelets.population (issue 13): the loader draws the templates into the custom shapes
+// (weight 1 each), its seed is box.seed unless given, and resolved.yaml writes the population,
+// which draws bitwise the same shapes again.
+TEST_F(ScenarioFile, PopulationIsDrawnIntoTheShapesAndReadBackBitwise) {
+  Diagnostics diagnostics(kFixtures + "population.yaml");
+  const std::optional<ScenarioConfig> config =
+      loadScenarioConfig(kFixtures + "population.yaml", diagnostics);
+  ASSERT_TRUE(config.has_value()) << diagnostics.format();
+  const PlateletsConfig& p = config->platelets;
+  EXPECT_EQ(p.templates, "custom");
+  ASSERT_TRUE(p.population.has_value());
+  EXPECT_EQ(p.population->seed, 9u);  // box.seed
+  EXPECT_EQ(p.population->shape, geometry::PopulationShape::RandomConvex);
+  EXPECT_EQ(p.population->diameter.median, 900.0);
+  EXPECT_EQ(p.population->thickness.referenceDiameter, 900.0);
+  ASSERT_EQ(p.shapes.size(), 24u);
+  EXPECT_EQ(templateWeights(p), std::vector<double>(24, 1.0));
+  // Thickness proportional to d (exponent 1): each prism's area is pi d^2 / 4 with
+  // d = 0.9 um * t / 40 nm.
+  for (const geometry::Prism& prism : plateletTemplates(p)) {
+    const double d = 900.0 * prism.thickness() / 40.0;
+    EXPECT_NEAR(prism.polygon().area(), std::numbers::pi * d * d / 4, 1e-9 * d * d);
+    EXPECT_GE(prism.edgeCount(), 5);
+    EXPECT_LE(prism.edgeCount(), 10);
+  }
+
+  const std::string resolved = YAML::Dump(describeScenario(*config));
+  EXPECT_NE(resolved.find("population:"), std::string::npos) << resolved;
+  EXPECT_EQ(resolved.find("polygon"), std::string::npos) << resolved;
+  const ScenarioConfig back = roundTrip(*config);
+  expectSame(back, *config);
+  EXPECT_EQ(templatesJson(plateletTemplates(back.platelets)), templatesJson(plateletTemplates(p)));
+}
+
+TEST_F(ScenarioFile, PopulationSeedFollowsBoxSeedUnlessGiven) {
+  const auto shapesOf = [&](const std::string& population, int boxSeed) {
+    const auto config = load("platelets:\n  population: " + population +
+                             "\nbox: {seed: " + std::to_string(boxSeed) + "}\n");
+    EXPECT_TRUE(config) << errors;
+    return config ? config->platelets.shapes.front().polygon : std::vector<Vec2>{};
+  };
+  const std::string lognormal =
+      "{diameter: {distribution: lognormal, median: 1 um, sigma_ln: 0.4, min: 0.2 um, "
+      "max: 3 um}";
+  EXPECT_EQ(shapesOf(lognormal + "}", 3), shapesOf(lognormal + ", seed: 3}", 8));
+  EXPECT_NE(shapesOf(lognormal + "}", 3), shapesOf(lognormal + "}", 4));
+  EXPECT_EQ(shapesOf(lognormal + ", seed: 5}", 3), shapesOf(lognormal + ", seed: 5}", 4));
+}
+
+TEST_F(ScenarioFile, TablePopulationWithFixedThicknessReadsBack) {
+  const auto table = load(
+      "platelets:\n"
+      "  count: 12\n"
+      "  population:\n"
+      "    diameter: {distribution: table, diameters: [0.2 um, 500 nm, 1e-6, 2 um],\n"
+      "               fractions: [1, 3, 4, 2]}\n"
+      "    aspect_ratio: 1.2\n"
+      "    thickness: 33.3 nm\n"
+      "    shape: octagon\n"
+      "    templates: 7\n"
+      "    seed: 123456789012\n");
+  ASSERT_TRUE(table) << errors;
+  const geometry::PopulationSpec& spec = *table->platelets.population;
+  EXPECT_EQ(spec.diameter.law, geometry::DiameterLaw::Table);
+  EXPECT_EQ(spec.diameter.diameters, (std::vector<double>{200.0, 500.0, 1000.0, 2000.0}));
+  EXPECT_EQ(spec.diameter.fractions, (std::vector<double>{1, 3, 4, 2}));
+  EXPECT_EQ(spec.minAspectRatio, 1.2);
+  EXPECT_EQ(spec.maxAspectRatio, 1.2);
+  EXPECT_FALSE(spec.thickness.powerLaw);
+  EXPECT_EQ(spec.seed, 123456789012u);
+  ASSERT_EQ(table->platelets.shapes.size(), 7u);
+  for (const TemplateShape& shape : table->platelets.shapes) {
+    EXPECT_EQ(shape.thickness, spec.thickness.reference);
+    EXPECT_EQ(shape.polygon.size(), 8u);
+  }
+  expectSame(roundTrip(*table), *table);
+}
+
+// Each bad population gives its own file:line:column, key and expectation; the file is refused.
+TEST_F(ScenarioFile, BadPopulationsAreReportedAtTheirKeys) {
+  const std::string head = "platelets:\n  population:\n";
+  const std::string lognormal =
+      "    diameter: {distribution: lognormal, median: 0.9 um, sigma_ln: 0.5, min: 0.1 um, "
+      "max: 4 um}\n";
+  const auto expectError = [&](const std::string& body, const std::string& message) {
+    EXPECT_FALSE(load(head + body)) << body;
+    EXPECT_NE(errors.find(message), std::string::npos) << "got:\n" << errors;
+  };
+  expectError(
+      "    diameter: {distribution: lognormal, median: -0.9 um, sigma_ln: 0.5, min: 0.1 um, "
+      "max: 4 um}\n",
+      "s.yaml:3:49: platelets.population.diameter.median: must be > 0, got \"-0.9 um\"");
+  expectError(
+      "    diameter: {distribution: lognormal, median: 0.9 um, sigma_ln: -0.5, min: 0.1 um, "
+      "max: 4 um}\n",
+      "s.yaml:3:67: platelets.population.diameter.sigma_ln: must be >= 0, got \"-0.5\"");
+  expectError(
+      "    diameter: {distribution: lognormal, median: 0.9 um, sigma_ln: 0.5, min: 4 um, "
+      "max: 0.1 um}\n",
+      "s.yaml:3:88: platelets.population.diameter.max: must be >= min, got \"0.1 um\"");
+  expectError(
+      "    diameter: {distribution: lognormal, median: 0.9 um, sigma_ln: 0.1, min: 3 um, "
+      "max: 4 um}\n",
+      "s.yaml:3:15: platelets.population.diameter: [min, max] keeps 0 of the log-normal");
+  expectError("    diameter: {distribution: lognormal, median: 0.9 um}\n",
+              "s.yaml:3:15: platelets.population.diameter.sigma_ln: missing required key");
+  expectError("    diameter: {distribution: gaussian}\n",
+              "s.yaml:3:30: platelets.population.diameter.distribution: unknown value "
+              "\"gaussian\"");
+  expectError("    aspect_ratio: [1, 2]\n",
+              "s.yaml:3:5: platelets.population.diameter: missing required key 'diameter'");
+  expectError(
+      "    diameter: {distribution: table, diameters: [0.5 um, 1 um], fractions: [0.5, 0]}\n",
+      "s.yaml:3:81: platelets.population.diameter.fractions[1]: must be > 0, got \"0\"");
+  expectError(
+      "    diameter: {distribution: table, diameters: [0.5 um, 1 um], fractions: [-1, 1]}\n",
+      "s.yaml:3:76: platelets.population.diameter.fractions[0]: must be > 0, got \"-1\"");
+  expectError("    diameter: {distribution: table, diameters: [1 um, 0.5 um], fractions: [1, 1]}\n",
+              "s.yaml:3:55: platelets.population.diameter.diameters[1]: must be larger than the "
+              "diameter before");
+  expectError("    diameter: {distribution: table, diameters: [1 um], fractions: [1, 1]}\n",
+              "platelets.population.diameter.fractions: must have one fraction per diameter");
+  expectError("    diameter: {distribution: table, diameters: [1 um], fractions: [1], median: 1}\n",
+              "s.yaml:3:72: platelets.population.diameter.median: unknown key 'median'");
+  expectError(lognormal + "    aspect_ratio: [0.9, 1.4]\n",
+              "s.yaml:4:20: platelets.population.aspect_ratio[0]: must be a number from 1 to 100, "
+              "got \"0.9\"");
+  expectError(lognormal + "    aspect_ratio: [1.4, 1.2]\n",
+              "s.yaml:4:19: platelets.population.aspect_ratio: must have min <= max");
+  expectError(lognormal + "    shape: random_convex\n    vertices: [2, 12]\n",
+              "s.yaml:5:16: platelets.population.vertices[0]: must be an integer from 3 to 64, "
+              "got \"2\"");
+  expectError(lognormal + "    shape: random_convex\n    vertices: 65\n",
+              "s.yaml:5:15: platelets.population.vertices: must be an integer from 3 to 64");
+  expectError(lognormal + "    vertices: [6, 12]\n",
+              "s.yaml:4:15: platelets.population.vertices: applies to shape: random_convex only");
+  expectError(lognormal + "    shape: hexagon\n",
+              "s.yaml:4:12: platelets.population.shape: unknown value \"hexagon\"");
+  expectError(lognormal + "    templates: 1001\n",
+              "s.yaml:4:16: platelets.population.templates: must be between 1 and 1000");
+  expectError(lognormal + "    thickness: {reference_thickness: 40 nm, exponent: 1}\n",
+              "s.yaml:4:16: platelets.population.thickness.reference_diameter: missing required "
+              "key");
+  expectError(lognormal + "    thickness: -4 nm\n",
+              "s.yaml:4:16: platelets.population.thickness: must be > 0");
+  expectError(lognormal + "    temlates: 4\n",
+              "s.yaml:4:5: platelets.population.temlates: unknown key 'temlates' (did you mean "
+              "'templates'?)");
+  expectError(lognormal + "  templates: paper\n",
+              "s.yaml:4:14: platelets.templates: cannot be given with platelets.population");
+  expectError(lognormal + "  area_um2: 0.5\n",
+              "s.yaml:4:13: platelets.area_um2: cannot be given with platelets.population");
+  expectError(lognormal + "  thickness: 40 nm\n",
+              "s.yaml:4:14: platelets.thickness: cannot be given with platelets.population");
+  expectError("    [1, 2]\n", "s.yaml:3:5: platelets.population: must be a map");
 }
 
 }  // namespace
