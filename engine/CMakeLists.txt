@@ -2,6 +2,8 @@
 # the integrator, the protocols, observables and output writers.
 add_library(claydem_engine
   config/yaml_diagnostics.cpp
+  config/exact_text.cpp
+  config/key_table.cpp
   config/config_sections.cpp
   config/pair_config.cpp
   config/scenario_config.cpp

@@ -1,5 +1,6 @@
 // The `medium:` and `interaction:` sections, shared by `claydem pair` and `claydem run`
-// (SPEC 12). Keys, units and defaults are listed in docs/input-reference.md.
+// (SPEC 12). Keys, units and defaults are in their tables (config_sections.cpp) and listed in
+// docs/input-reference.md (checked against the tables by a test).
 //
 // medium:
 //   temperature: 293 K              concentration: 0.16 mol/L     valence: 1
@@ -23,12 +24,17 @@
 #include <optional>
 #include <string>
 
+#include "engine/config/key_table.hpp"
 #include "engine/config/yaml_diagnostics.hpp"
 #include "geometry/prism.hpp"
 #include "physics/medium.hpp"
 #include "physics/pair_interaction.hpp"
 
 namespace claydem::engine {
+
+// The key tables of the two sections (key_table.hpp); interaction.contact is a nested table.
+const KeyTable<physics::MediumParams>& mediumKeys();
+const KeyTable<physics::InteractionParams>& interactionKeys();
 
 // Reads `node` (may be undefined: all defaults) into the params; reports problems to
 // `diagnostics` under the key path `path` ("medium", "interaction").

@@ -8,12 +8,16 @@
 #include <vector>
 
 #include "engine/config/config_sections.hpp"
+#include "engine/config/key_table.hpp"
 #include "physics/units.hpp"
 
 namespace claydem::engine {
 namespace {
 
 using physics::Dimension;
+
+// The sections of a pair file, in the order they are read.
+constexpr std::string_view kSections[] = {"pair", "medium", "interaction"};
 
 // A bound on {from, to, count}, so that a typo cannot allocate gigabytes.
 constexpr long long kMaxSweepCount = 1000000;
@@ -132,11 +136,11 @@ std::optional<PairSweepConfig> loadPairConfig(const std::string& path, Diagnosti
   if (!loaded) return std::nullopt;
   const YAML::Node& root = *loaded;
   if (!root.IsMap()) {
-    diagnostics.rejectNode(root, "", "the file must be a map with keys pair, medium, interaction",
+    diagnostics.rejectNode(root, "", "the file must be a map with keys " + joinKeyNames(kSections),
                            "a pair sweep file (SPEC 12)");
     return std::nullopt;
   }
-  diagnostics.checkKeys(root, "", {"pair", "medium", "interaction"});
+  diagnostics.checkKeys(root, "", kSections);
 
   PairSweepConfig config;
   config.sourceFile = path;

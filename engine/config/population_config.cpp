@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "engine/config/exact_text.hpp"
 #include "physics/unit_parse.hpp"
 
 namespace claydem::engine {
@@ -100,16 +101,10 @@ std::optional<std::pair<double, double>> readRange(const YAML::Node& map, std::s
   return std::pair{*low, *high};
 }
 
-// shape and, for random_convex, vertices.
-void readShape(const YAML::Node& population, geometry::PopulationSpec& spec,
-               Diagnostics& diagnostics) {
-  const geometry::PopulationShape shapes[] = {geometry::PopulationShape::Octagon,
-                                              geometry::PopulationShape::RandomConvex};
-  if (const auto shape = diagnostics.choice(population, "shape", kPath,
-                                            {"octagon", "random_convex"}, toString(spec.shape))) {
-    for (const geometry::PopulationShape candidate : shapes)
-      if (*shape == toString(candidate)) spec.shape = candidate;
-  }
+// vertices, for random_convex only (read after shape).
+void readVertices(SectionReader& reader, geometry::PopulationSpec& spec) {
+  const YAML::Node& population = reader.map();
+  Diagnostics& diagnostics = reader.diagnostics();
   if (!findKey(population, "vertices").IsDefined()) return;
   if (spec.shape != geometry::PopulationShape::RandomConvex) {
     diagnostics.rejectValue(population, "vertices", kPath,
@@ -269,6 +264,49 @@ bool readThickness(const YAML::Node& population, geometry::ThicknessLaw& t,
   return true;
 }
 
+YAML::Node flowList(std::initializer_list<std::string> items) {
+  YAML::Node list(YAML::NodeType::Sequence);
+  list.SetStyle(YAML::EmitterStyle::Flow);
+  for (const std::string& item : items) list.push_back(item);
+  return list;
+}
+
+// The diameter distribution as readDiameter reads it, every length exact in nm or um.
+YAML::Node describeDiameter(const geometry::PopulationSpec& spec) {
+  const geometry::DiameterDistribution& d = spec.diameter;
+  YAML::Node diameter(YAML::NodeType::Map);
+  diameter.SetStyle(YAML::EmitterStyle::Flow);
+  diameter["distribution"] = std::string(toString(d.law));
+  if (d.law == geometry::DiameterLaw::LogNormal) {
+    diameter["median"] = lengthText(d.median);
+    diameter["sigma_ln"] = shortestText(d.sigmaLn);
+    diameter["min"] = lengthText(d.min);
+    diameter["max"] = lengthText(d.max);
+  } else {
+    YAML::Node diameters = flowList({}), fractions = flowList({});
+    for (const double value : d.diameters) diameters.push_back(lengthText(value));
+    for (const double value : d.fractions) fractions.push_back(shortestText(value));
+    diameter["diameters"] = diameters;
+    diameter["fractions"] = fractions;
+  }
+  return diameter;
+}
+
+YAML::Node describeThickness(const geometry::PopulationSpec& spec) {
+  const geometry::ThicknessLaw& t = spec.thickness;
+  if (!t.powerLaw) return YAML::Node(lengthText(t.reference));
+  YAML::Node law(YAML::NodeType::Map);
+  law.SetStyle(YAML::EmitterStyle::Flow);
+  law["reference_thickness"] = lengthText(t.reference);
+  law["reference_diameter"] = lengthText(t.referenceDiameter);
+  law["exponent"] = shortestText(t.exponent);
+  return law;
+}
+
+constexpr geometry::PopulationShape kShapes[] = {geometry::PopulationShape::Octagon,
+                                                 geometry::PopulationShape::RandomConvex};
+constexpr std::string_view kShapeNames[] = {"octagon", "random_convex"};
+
 }  // namespace
 
 const char* toString(geometry::DiameterLaw law) {
@@ -279,48 +317,73 @@ const char* toString(geometry::PopulationShape shape) {
   return shape == geometry::PopulationShape::RandomConvex ? "random_convex" : "octagon";
 }
 
+const KeyTable<geometry::PopulationSpec>& populationKeys() {
+  using S = geometry::PopulationSpec;
+  static const KeyTable<S> table = {
+      customKey<S>(
+          "diameter",
+          [](SectionReader& reader, S& spec) {
+            readDiameter(reader.map(), spec.diameter, reader.diagnostics());
+          },
+          describeDiameter, "the number distribution of the equal-area diameter")
+          .documentedAs("required"),
+      customKey<S>(
+          "aspect_ratio",
+          [](SectionReader& reader, S& spec) {
+            if (!reader.find("aspect_ratio").IsDefined()) return;
+            const RangeRule rule{1, geometry::kMaxAspectRatio, false,
+                                 "a range [min, max] of numbers from 1 to " +
+                                     std::to_string(geometry::kMaxAspectRatio) +
+                                     ", e.g. [1.0, 1.4]"};
+            if (const auto aspect =
+                    readRange(reader.map(), "aspect_ratio", rule, reader.diagnostics()))
+              std::tie(spec.minAspectRatio, spec.maxAspectRatio) = *aspect;
+          },
+          [](const S& spec) {
+            return flowList({shortestText(spec.minAspectRatio), shortestText(spec.maxAspectRatio)});
+          },
+          "the range [min, max] of the aspect ratio s")
+          .documentedAs("[1.0, 1.4]"),
+      customKey<S>(
+          "thickness",
+          [](SectionReader& reader, S& spec) {
+            readThickness(reader.map(), spec.thickness, reader.diagnostics());
+          },
+          describeThickness, "a length, or a power law of the diameter")
+          .documentedAs("40 nm"),
+      choiceKey<S>("shape", &S::shape, kShapes, kShapeNames, "octagon or random_convex"),
+      customKey<S>(
+          "vertices", readVertices,
+          [](const S& spec) {
+            return flowList({std::to_string(spec.minVertices), std::to_string(spec.maxVertices)});
+          },
+          "random_convex only: the range [min, max] of the vertex count")
+          .writtenWhen(
+              [](const S& spec) { return spec.shape == geometry::PopulationShape::RandomConvex; })
+          .documentedAs("[6, 12]"),
+      integerKey<S>("templates", &S::templateCount, 1, kMaxTemplates,
+                    "how many distinct templates are drawn"),
+      integerKey<S>("seed", &S::seed, 0, std::numeric_limits<long long>::max(),
+                    "the seed of the draw")
+          .documentedAs("box.seed"),
+  };
+  return table;
+}
+
+YAML::Node describePopulation(const geometry::PopulationSpec& spec) {
+  return describeSection(populationKeys(), spec);
+}
+
 std::optional<geometry::PopulationSpec> readPopulation(const YAML::Node& node,
                                                        Diagnostics& diagnostics) {
-  const std::string expected =
-      "a map with keys diameter, aspect_ratio, thickness, shape, "
-      "vertices, templates, seed";
   if (!node.IsMap()) {
-    diagnostics.rejectNode(node, kPath, "must be a map", expected);
+    diagnostics.rejectNode(node, kPath, "must be a map",
+                           "a map with keys " + joinKeyNames(keyNames(populationKeys())));
     return std::nullopt;
   }
   const std::size_t errorsBefore = diagnostics.items().size();
-  diagnostics.checkKeys(
-      node, kPath,
-      {"diameter", "aspect_ratio", "thickness", "shape", "vertices", "templates", "seed"});
   geometry::PopulationSpec spec;
-  readDiameter(node, spec.diameter, diagnostics);
-
-  if (findKey(node, "aspect_ratio").IsDefined()) {
-    const RangeRule rule{1, geometry::kMaxAspectRatio, false,
-                         "a range [min, max] of numbers from 1 to " +
-                             std::to_string(geometry::kMaxAspectRatio) + ", e.g. [1.0, 1.4]"};
-    if (const auto aspect = readRange(node, "aspect_ratio", rule, diagnostics))
-      std::tie(spec.minAspectRatio, spec.maxAspectRatio) = *aspect;
-  }
-  readThickness(node, spec.thickness, diagnostics);
-  readShape(node, spec, diagnostics);
-
-  const std::optional<long long> count =
-      diagnostics.integer(node, "templates", kPath, spec.templateCount);
-  if (count && (*count < 1 || *count > kMaxTemplates)) {
-    diagnostics.rejectValue(node, "templates", kPath,
-                            "must be between 1 and " + std::to_string(kMaxTemplates),
-                            "an integer, e.g. \"64\"");
-  } else if (count) {
-    spec.templateCount = static_cast<int>(*count);
-  }
-  const std::optional<long long> seed = diagnostics.integer(node, "seed", kPath, 1);
-  if (seed && *seed < 0) {
-    diagnostics.rejectValue(node, "seed", kPath, "must be >= 0", "an integer, e.g. \"1\"");
-  } else if (seed) {
-    spec.seed = static_cast<std::uint64_t>(*seed);
-  }
-
+  readSection(populationKeys(), node, kPath, spec, diagnostics);
   if (diagnostics.items().size() != errorsBefore) return std::nullopt;
   return spec;
 }

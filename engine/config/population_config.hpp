@@ -20,6 +20,7 @@
 
 #include <optional>
 
+#include "engine/config/key_table.hpp"
 #include "engine/config/scenario_config.hpp"
 #include "engine/config/yaml_diagnostics.hpp"
 #include "geometry/population.hpp"
@@ -29,6 +30,13 @@ namespace claydem::engine {
 // The YAML words of the distributions and shapes ("lognormal", "random_convex", ...).
 const char* toString(geometry::DiameterLaw law);
 const char* toString(geometry::PopulationShape shape);
+
+// The key table of platelets.population (key_table.hpp); diameter, aspect_ratio, thickness
+// and vertices are custom rows.
+const KeyTable<geometry::PopulationSpec>& populationKeys();
+
+// platelets.population as readPopulation reads it, every length exact in nm or um.
+YAML::Node describePopulation(const geometry::PopulationSpec& spec);
 
 // Reads the map platelets.population; nullopt after reporting every problem with its line.
 // An absent seed is left at its default: resolvePopulation gives it box.seed.

@@ -1,28 +1,24 @@
-// Input of `claydem run` (SPEC 1, 9-12): reading with validation, the resolved description
-// written to a run folder, and the default compression levels. Every problem in the file is
-// collected before giving up; a rejected value leaves the default in place so that later
-// checks still run.
+// Input of `claydem run` (SPEC 1, 9-12): one key table per section (key_table.hpp), which
+// drives the reading with validation, the resolved description written to a run folder and
+// the documentation check; the custom parts (the platelets' templates, compression levels, a
+// state to start from, the periodic width), and the default compression levels. Every problem
+// in the file is collected before giving up; a rejected value leaves the default in place so
+// that later checks still run.
 //
-// The description is exact, as for the `medium:` and `interaction:` sections
-// (config_sections.cpp): each quantity is written in a readable unit with the fewest digits
-// that read back to the same double, so loading resolved.yaml gives bitwise the same
+// The description is exact (exact_text.hpp): loading resolved.yaml gives bitwise the same
 // configuration.
 #include "engine/config/scenario_config.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
-#include <functional>
-#include <initializer_list>
 #include <limits>
 #include <sstream>
 #include <string_view>
 #include <utility>
 
 #include "engine/config/config_sections.hpp"
+#include "engine/config/key_table.hpp"
 #include "engine/config/population_config.hpp"
 #include "engine/output/state_files.hpp"
 #include "engine/protocol/generation.hpp"
@@ -38,260 +34,57 @@ constexpr std::string_view kNone = "none";
 constexpr long long kMaxCount = 1000000;  // platelets.count: a typo cannot allocate gigabytes
 constexpr long long kMaxLevels = 10000;   // compression levels from a {from, to, per_decade}
 constexpr long long kMaxPerDecade = 1000;
+constexpr long long kMaxLong = std::numeric_limits<long long>::max();
+constexpr long long kMaxInt = std::numeric_limits<int>::max();
 constexpr double kSquareMicrometre = units::kMicrometre * units::kMicrometre;  // [nm^2]
+constexpr double kMetrePerSecondSquared = units::kMetre / (units::kSecond * units::kSecond);
 
 constexpr IntegratorMode kModes[] = {IntegratorMode::QuasiStatic, IntegratorMode::Dynamic};
 constexpr Relaxation kRelaxations[] = {Relaxation::Capped, Relaxation::Block, Relaxation::Fire,
                                        Relaxation::DensityScaling};
 constexpr CompressionControl kControls[] = {CompressionControl::Stress, CompressionControl::Strain};
+constexpr bool kLateralPeriodic[] = {false, true};
+constexpr std::string_view kLateralNames[] = {"walls", "periodic"};
 
-template <class Enum, size_t N>
-Enum valueOf(const Enum (&values)[N], std::string_view name, Enum fallback) {
-  for (const Enum value : values) {
-    if (toString(value) == name) return value;
-  }
-  return fallback;
-}
+// The units of the quantities as resolved.yaml writes them (UnitPreference::FewestDigits).
+constexpr UnitChoice kLengthUnits[] = {
+    {units::kNanometre, "nm"}, {units::kMicrometre, "um"}, {1e-3, "pm"}};
+constexpr UnitChoice kPressureUnits[] = {{1.0, "MPa"}, {1e-3, "kPa"}, {1e-6, "Pa"}};
+constexpr UnitChoice kTimeUnits[] = {{1.0, "ns"}, {1e3, "us"}, {1e-3, "ps"}, {1e6, "ms"}};
+constexpr UnitChoice kDensityUnits[] = {{units::kKgPerM3, "kg/m^3"}};
+constexpr UnitChoice kAccelerationUnits[] = {{kMetrePerSecondSquared, "m/s^2"}};
+constexpr UnitChoice kSquareMicrometres[] = {{kSquareMicrometre, ""}};  // area_um2: bare um^2
+// Wall-clock durations, stored in SI seconds.
+constexpr UnitChoice kLogIntervalUnits[] = {{1.0, "s"}, {60.0, "min"}, {1e-3, "ms"}};
+constexpr UnitChoice kWallTimeUnits[] = {{60.0, "min"}, {3600.0, "h"}, {1.0, "s"}, {1e-3, "ms"}};
 
-// ---------------------------------------------------------------------------------------
-// Exact text of a value.
+double secondsFromInternal(double ns) { return ns / units::kSecond; }
 
-// Shortest decimal text of `value` that reads back to the same double.
-std::string shortest(double value) {
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
-}
+constexpr QuantityFormat kNumber{Dimension::Dimensionless, {}};
+constexpr QuantityFormat kLength{Dimension::Length, kLengthUnits};
+constexpr QuantityFormat kPressure{Dimension::Pressure, kPressureUnits};
+constexpr QuantityFormat kDensity{Dimension::Density, kDensityUnits};
+constexpr QuantityFormat kArea{Dimension::Dimensionless, kSquareMicrometres,
+                               UnitPreference::FewestDigits, kSquareMicrometre};
+constexpr QuantityFormat kLogInterval{Dimension::Time, kLogIntervalUnits,
+                                      UnitPreference::FewestDigits, 0.0, secondsFromInternal};
+constexpr QuantityFormat kWallTime{Dimension::Time, kWallTimeUnits, UnitPreference::FewestDigits,
+                                   0.0, secondsFromInternal};
 
-struct UnitChoice {
-  double value;           // internal units per 1 of this unit
-  std::string_view name;  // "nm"; empty for a bare number
-};
-
-using ReadsBack = std::function<bool(const std::string&)>;
-
-struct ExactText {
-  std::string text;
-  int digits = 17;        // significant digits of the number
-  bool readable = false;  // the number lies in [1, 1000)
-};
-
-// The text of `internal` in `unit` with the fewest significant digits that reads back to
-// the same value; nullopt if no text in this unit is exact.
-std::optional<ExactText> exactIn(double internal, UnitChoice unit, const ReadsBack& readsBack) {
-  const double inUnit = internal / unit.value;
-  const std::string suffix = unit.name.empty() ? std::string() : " " + std::string(unit.name);
-  const bool readable = std::abs(inUnit) >= 1 && std::abs(inUnit) < 1000;
-  char buffer[64];
-  for (int digits = 1; digits <= 17; ++digits) {
-    std::snprintf(buffer, sizeof buffer, "%.*g", digits, inUnit);
-    // Re-printed in the shortest form: "200" rather than "%.1g"'s "2e+02".
-    const std::string text = shortest(std::strtod(buffer, nullptr)) + suffix;
-    if (readsBack(text)) return ExactText{text, digits, readable};
-  }
-  // The nearest doubles may read back where inUnit itself does not (unit value rounding).
-  double down = inUnit, up = inUnit;
-  for (int step = 0; step < 4; ++step) {
-    down = std::nextafter(down, -INFINITY);
-    up = std::nextafter(up, INFINITY);
-    for (const double candidate : {down, up}) {
-      const std::string text = shortest(candidate) + suffix;
-      if (readsBack(text)) return ExactText{text, 17, readable};
-    }
-  }
-  return std::nullopt;
-}
-
-// "<number> <unit>" that reads back exactly, in the unit needing the fewest digits; on a
-// tie, the unit whose number lies in [1, 1000) ("2.4 um" rather than "2400 nm", "40 nm"
-// rather than "0.04 um"), then the first listed.
-std::string exactText(double internal, std::initializer_list<UnitChoice> choices,
-                      const ReadsBack& readsBack) {
-  std::optional<ExactText> best;
-  for (const UnitChoice& unit : choices) {
-    std::optional<ExactText> text = exactIn(internal, unit, readsBack);
-    if (!text) continue;
-    if (!best || text->digits < best->digits ||
-        (text->digits == best->digits && text->readable && !best->readable)) {
-      best = std::move(text);
-    }
-  }
-  if (best) return best->text;
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.17g", internal / choices.begin()->value);
-  const UnitChoice& first = *choices.begin();
-  return first.name.empty() ? std::string(buffer)
-                            : std::string(buffer) + " " + std::string(first.name);
-}
-
-// As the loader reads it: parseQuantity(text) == internal. The preferred units first; where
-// none of them can hold the value exactly (a unit factor's rounding skips some doubles), any
-// other unit of the dimension: a value given as "1.75 g/cm^3" is written back exactly even
-// though 1750 kg/m^3 reads back one ulp off.
-std::string quantityText(double internal, Dimension dimension,
-                         std::initializer_list<UnitChoice> choices) {
-  const ReadsBack readsBack = [&](const std::string& text) {
-    const Result<double> parsed = physics::parseQuantity(text, dimension);
-    return parsed.ok() && parsed.value() == internal;
-  };
-  for (const UnitChoice& unit : choices) {
-    if (exactIn(internal, unit, readsBack)) return exactText(internal, choices, readsBack);
-  }
-  for (const auto& [name, factor] : physics::unitsOf(dimension)) {
-    if (std::optional<ExactText> text = exactIn(internal, {factor, name}, readsBack))
-      return text->text;
-  }
-  return exactText(internal, choices, readsBack);
-}
-
-std::string lengthText(double nm) {
-  return quantityText(nm, Dimension::Length,
-                      {{units::kNanometre, "nm"}, {units::kMicrometre, "um"}, {1e-3, "pm"}});
-}
-
-std::string pressureText(double mpa) {
-  return quantityText(mpa, Dimension::Pressure, {{1.0, "MPa"}, {1e-3, "kPa"}, {1e-6, "Pa"}});
-}
+constexpr Keyword kAutoZero{kAuto, 0, true};  // `auto`: an automatic rule, stored as 0
+constexpr Keyword kNoneZero{kNone, 0};        // `none`: no limit, stored as 0
 
 // A compression level in kPa (the unit of compression.csv's p_kPa), in MPa if no kPa text
 // reads back exactly.
 std::string levelText(double mpa) {
-  const ReadsBack readsBack = [&](const std::string& text) {
-    const Result<double> parsed = physics::parseQuantity(text, Dimension::Pressure);
-    return parsed.ok() && parsed.value() == mpa;
-  };
-  if (std::optional<ExactText> kpa = exactIn(mpa, {1e-3, "kPa"}, readsBack)) return kpa->text;
-  return exactText(mpa, {{1.0, "MPa"}}, readsBack);
+  if (std::optional<std::string> kpa = exactTextIn(mpa, {1e-3, "kPa"}, {Dimension::Pressure, {}}))
+    return *kpa;
+  static constexpr UnitChoice kMegapascal[] = {{1.0, "MPa"}};
+  return exactText(mpa, {Dimension::Pressure, kMegapascal});
 }
 
 // ---------------------------------------------------------------------------------------
-// Reading.
-
-bool isMapOrAbsent(const YAML::Node& node) {
-  return !node.IsDefined() || node.IsNull() || node.IsMap();
-}
-
-bool isWord(const YAML::Node& node, std::string_view word) {
-  return node.IsDefined() && node.IsScalar() && node.Scalar() == word;
-}
-
-bool positive(double x) { return x > 0; }
-bool nonNegative(double x) { return x >= 0; }
-bool unitInterval(double x) { return x >= 0 && x <= 1; }  // [0, 1]
-bool belowOne(double x) { return x >= 0 && x < 1; }       // [0, 1)
-bool upToOne(double x) { return x > 0 && x <= 1; }        // (0, 1]
-bool openUnit(double x) { return x > 0 && x < 1; }        // (0, 1)
-
-// Readers with a range check on top of Diagnostics'. Each leaves `io` unchanged (the
-// default) when the key is absent or the value is rejected.
-class SectionReader {
- public:
-  SectionReader(const YAML::Node& map, std::string path, Diagnostics& diagnostics)
-      : map_(map), path_(std::move(path)), diagnostics_(diagnostics) {}
-
-  const std::string& path() const { return path_; }
-  YAML::Node find(std::string_view key) const { return findKey(map_, key); }
-
-  // A quantity (bare: SI, or `bareUnitFactor` internal units as in physics::parseQuantity)
-  // or a bare number for Dimension::Dimensionless, checked by `inRange`.
-  void quantity(std::string_view key, Dimension dimension, double& io, bool (*inRange)(double),
-                std::string_view requirement, double bareUnitFactor = 0.0) {
-    const std::optional<double> value =
-        diagnostics_.quantity(map_, key, path_, dimension, io, bareUnitFactor);
-    if (!value) return;
-    if (!inRange(*value)) {
-      diagnostics_.rejectValue(map_, key, path_, requirement, physics::describeExpected(dimension));
-      return;
-    }
-    io = *value;
-  }
-
-  // A time > 0 kept in SI seconds (wall-clock durations, not simulated time).
-  void seconds(std::string_view key, double& io) {
-    if (!find(key).IsDefined()) return;
-    const std::optional<double> value =
-        diagnostics_.quantity(map_, key, path_, Dimension::Time, std::nullopt);
-    if (!value) return;
-    if (!(*value > 0)) {
-      diagnostics_.rejectValue(map_, key, path_, "must be > 0",
-                               physics::describeExpected(Dimension::Time));
-      return;
-    }
-    io = *value / units::kSecond;
-  }
-
-  // `auto` (stored as 0) or a quantity > 0.
-  void autoOrPositive(std::string_view key, Dimension dimension, double& io) {
-    const YAML::Node node = find(key);
-    if (!node.IsDefined()) return;
-    if (isWord(node, kAuto)) {
-      io = 0;
-      return;
-    }
-    const std::optional<double> value = diagnostics_.quantity(map_, key, path_, dimension, io);
-    if (!value) return;
-    if (!(*value > 0)) {
-      diagnostics_.rejectValue(map_, key, path_, "must be > 0 or auto",
-                               physics::describeExpected(dimension) + ", or auto");
-      return;
-    }
-    io = *value;
-  }
-
-  template <class Int>
-  void integer(std::string_view key, Int& io, long long low, long long high, const char* example) {
-    const std::optional<long long> value =
-        diagnostics_.integer(map_, key, path_, static_cast<long long>(io));
-    if (!value) return;
-    if (*value < low || *value > high) {
-      const std::string requirement =
-          high == std::numeric_limits<long long>::max()
-              ? "must be >= " + std::to_string(low)
-              : "must be between " + std::to_string(low) + " and " + std::to_string(high);
-      diagnostics_.rejectValue(map_, key, path_, requirement,
-                               std::string("an integer, e.g. \"") + example + "\"");
-      return;
-    }
-    io = static_cast<Int>(*value);
-  }
-
-  void flag(std::string_view key, bool& io) {
-    const YAML::Node node = find(key);
-    if (!node.IsDefined()) return;
-    static constexpr std::string_view kTrue[] = {"true", "True", "TRUE"};
-    static constexpr std::string_view kFalse[] = {"false", "False", "FALSE"};
-    if (node.IsScalar()) {
-      for (const std::string_view word : kTrue) {
-        if (node.Scalar() == word) {
-          io = true;
-          return;
-        }
-      }
-      for (const std::string_view word : kFalse) {
-        if (node.Scalar() == word) {
-          io = false;
-          return;
-        }
-      }
-    }
-    diagnostics_.rejectNode(node, joinKeyPath(path_, key), "must be true or false",
-                            "true or false");
-  }
-
-  template <class Enum, size_t N>
-  void choice(std::string_view key, Enum& io, const Enum (&values)[N],
-              std::initializer_list<std::string_view> names) {
-    if (const std::optional<std::string> name =
-            diagnostics_.choice(map_, key, path_, names, std::string(toString(io)))) {
-      io = valueOf(values, *name, io);
-    }
-  }
-
- private:
-  const YAML::Node& map_;
-  std::string path_;
-  Diagnostics& diagnostics_;
-};
+// Custom parts of the sections.
 
 // A run's name goes into summary.json, resolved.yaml and log lines: it must be text that
 // round-trips through them, i.e. valid UTF-8 without control characters.
@@ -331,10 +124,11 @@ bool isPrintableUtf8(std::string_view text) {
   return true;
 }
 
-void readScenario(const YAML::Node& node, ScenarioConfig& config, Diagnostics& diagnostics) {
-  diagnostics.checkKeys(node, "scenario", {"name"});
-  const YAML::Node name = findKey(node, "name");
+// scenario.name: a printable, non-empty name.
+void readScenarioName(SectionReader& reader, ScenarioConfig& config) {
+  const YAML::Node name = reader.find("name");
   if (!name.IsDefined()) return;
+  Diagnostics& diagnostics = reader.diagnostics();
   if (!name.IsScalar() || name.Scalar().empty()) {
     diagnostics.rejectNode(name, "scenario.name", "must be a non-empty name",
                            "a name, e.g. quickstart");
@@ -396,13 +190,11 @@ void readTemplateShapes(const YAML::Node& list, PlateletsConfig& platelets,
   }
 }
 
-void readPlatelets(const YAML::Node& node, PlateletsConfig& platelets, Diagnostics& diagnostics) {
-  diagnostics.checkKeys(node, "platelets",
-                        {"count", "templates", "population", "area_um2", "thickness",
-                         "buoyant_density", "inertial_density"});
-  if (!isMapOrAbsent(node)) return;
-  SectionReader reader(node, "platelets", diagnostics);
-  reader.integer("count", platelets.count, 1, kMaxCount, "500");
+// platelets.templates and platelets.population: `paper`, a list of custom shapes, or
+// (instead of templates, area_um2 and thickness) a population.
+void readTemplates(SectionReader& reader, PlateletsConfig& platelets) {
+  const YAML::Node& node = reader.map();
+  Diagnostics& diagnostics = reader.diagnostics();
   const YAML::Node templates = findKey(node, "templates");
   if (const YAML::Node population = findKey(node, "population"); population.IsDefined()) {
     // Drawn into `shapes` once box.seed is known (resolvePopulation).
@@ -431,34 +223,35 @@ void readPlatelets(const YAML::Node& node, PlateletsConfig& platelets, Diagnosti
                  node, "templates", "platelets", {"paper"}, platelets.templates)) {
     platelets.templates = *set;
   }
-  reader.quantity("area_um2", Dimension::Dimensionless, platelets.area, positive, "must be > 0",
-                  kSquareMicrometre);
-  reader.quantity("thickness", Dimension::Length, platelets.thickness, positive, "must be > 0");
-  reader.quantity("buoyant_density", Dimension::Density, platelets.buoyantDensity, positive,
-                  "must be > 0");
-  reader.quantity("inertial_density", Dimension::Density, platelets.inertialDensity, positive,
-                  "must be > 0");
 }
 
-void readBox(const YAML::Node& node, BoxConfig& box, Diagnostics& diagnostics) {
-  diagnostics.checkKeys(node, "box",
-                        {"initial_void_ratio", "lateral_size", "lateral", "seed", "min_initial_gap",
-                         "wall_friction", "initial_state"});
-  if (!isMapOrAbsent(node)) return;
-  SectionReader reader(node, "box", diagnostics);
-  reader.quantity("initial_void_ratio", Dimension::Dimensionless, box.initialVoidRatio, positive,
-                  "must be > 0");
-  reader.autoOrPositive("lateral_size", Dimension::Length, box.lateralSize);
-  reader.integer("seed", box.seed, 0, std::numeric_limits<long long>::max(), "1");
-  reader.quantity("min_initial_gap", Dimension::Length, box.minInitialGap, nonNegative,
-                  "must be >= 0");
-  reader.quantity("wall_friction", Dimension::Dimensionless, box.wallFriction, nonNegative,
-                  "must be >= 0");
-  if (const std::optional<std::string> lateral =
-          diagnostics.choice(node, "lateral", "box", {"walls", "periodic"}, "walls")) {
-    box.periodic = *lateral == "periodic";
+// The custom shapes, every vertex in nm with 17 significant digits: read back to the same
+// double; `paper` for the paper's set; not written for a population (which is).
+YAML::Node describeTemplates(const PlateletsConfig& p) {
+  if (p.population) return YAML::Node(YAML::NodeType::Undefined);
+  if (p.templates != "custom") return YAML::Node(p.templates);
+  YAML::Node list(YAML::NodeType::Sequence);
+  for (const TemplateShape& shape : p.shapes) {
+    YAML::Node entry(YAML::NodeType::Map);
+    YAML::Node polygon(YAML::NodeType::Sequence);
+    for (const Vec2& v : shape.polygon) {
+      YAML::Node vertex(YAML::NodeType::Sequence);
+      vertex.SetStyle(YAML::EmitterStyle::Flow);
+      vertex.push_back(shortestText(v.x()));
+      vertex.push_back(shortestText(v.y()));
+      polygon.push_back(vertex);
+    }
+    polygon.SetStyle(YAML::EmitterStyle::Flow);
+    entry["polygon"] = polygon;
+    entry["polygon_unit"] = "nm";
+    entry["thickness"] = lengthText(shape.thickness);
+    entry["weight"] = shortestText(shape.weight);
+    list.push_back(entry);
   }
+  return list;
 }
+
+bool isPaperSet(const PlateletsConfig& p) { return p.templates != "custom"; }
 
 // box.lateral: periodic needs a cell wider than periodicMinimumWidth (engine/assembly): the
 // generated box (lateral_size, or automatic) or the state's. Reported at the key.
@@ -556,54 +349,22 @@ void readInitialState(const YAML::Node& platelets, const YAML::Node& box,
   config.box.initialState = file.string();
 }
 
-void readIntegrator(const YAML::Node& node, IntegratorConfig& integrator,
-                    Diagnostics& diagnostics) {
-  diagnostics.checkKeys(node, "integrator",
-                        {"mode", "relaxation", "local_damping", "time_step", "skin", "free_step",
-                         "near_step_fraction", "gravity", "stiffness_safety", "soft_mode_floor"});
-  if (!isMapOrAbsent(node)) return;
-  SectionReader reader(node, "integrator", diagnostics);
-  reader.choice("mode", integrator.mode, kModes, {"quasi_static", "dynamic"});
-  reader.choice("relaxation", integrator.relaxation, kRelaxations,
-                {"capped", "block", "fire", "density_scaling"});
-  reader.quantity("local_damping", Dimension::Dimensionless, integrator.localDamping, belowOne,
-                  "must be in [0, 1)");
-  reader.autoOrPositive("time_step", Dimension::Time, integrator.timeStep);
-  reader.quantity("skin", Dimension::Length, integrator.skin, positive, "must be > 0");
-  reader.quantity("free_step", Dimension::Length, integrator.freeStep, positive, "must be > 0");
-  reader.quantity("near_step_fraction", Dimension::Dimensionless, integrator.nearStepFraction,
-                  upToOne, "must be in (0, 1]");
-  reader.quantity("gravity", Dimension::Acceleration, integrator.gravity, nonNegative,
-                  "must be >= 0");
-  reader.quantity("stiffness_safety", Dimension::Dimensionless, integrator.stiffnessSafety,
-                  positive, "must be > 0");
-  reader.quantity("soft_mode_floor", Dimension::Dimensionless, integrator.softModeFloor,
-                  nonNegative, "must be >= 0");
-}
+// compression.levels given as {from, to, per_decade} [MPa].
+struct LevelGrid {
+  double from = 1e-3;
+  double to = 10.0;
+  long long perDecade = 4;
+};
 
-void readRest(const YAML::Node& node, RestConfig& rest, Diagnostics& diagnostics) {
-  diagnostics.checkKeys(node, "rest",
-                        {"mean_force_ratio", "max_force_ratio", "max_step", "check_every"});
-  if (!isMapOrAbsent(node)) return;
-  SectionReader reader(node, "rest", diagnostics);
-  reader.quantity("mean_force_ratio", Dimension::Dimensionless, rest.meanForceRatio, positive,
-                  "must be > 0");
-  reader.quantity("max_force_ratio", Dimension::Dimensionless, rest.maxForceRatio, positive,
-                  "must be > 0");
-  reader.quantity("max_step", Dimension::Length, rest.maxStep, positive, "must be > 0");
-  reader.integer("check_every", rest.checkEvery, 1, std::numeric_limits<int>::max(), "50");
-}
-
-void readSedimentation(const YAML::Node& node, SedimentationConfig& sedimentation,
-                       Diagnostics& diagnostics) {
-  diagnostics.checkKeys(node, "sedimentation", {"enabled", "max_steps", "record_every"});
-  if (!isMapOrAbsent(node)) return;
-  SectionReader reader(node, "sedimentation", diagnostics);
-  reader.flag("enabled", sedimentation.enabled);
-  const long long kMaxLong = std::numeric_limits<long long>::max();
-  const long long kMaxInt = std::numeric_limits<int>::max();
-  reader.integer("max_steps", sedimentation.maxSteps, 1, kMaxLong, "400000");
-  reader.integer("record_every", sedimentation.recordEvery, 1, kMaxInt, "2000");
+const KeyTable<LevelGrid>& levelGridKeys() {
+  static const KeyTable<LevelGrid> table = {
+      quantityKey<LevelGrid>("from", &LevelGrid::from, kPressure, ranges::kPositive,
+                             "the first level"),
+      quantityKey<LevelGrid>("to", &LevelGrid::to, kPressure, ranges::kPositive, "the last level"),
+      integerKey<LevelGrid>("per_decade", &LevelGrid::perDecade, 1, kMaxPerDecade,
+                            "levels per decade"),
+  };
+  return table;
 }
 
 const char* const kLevelsExpected =
@@ -656,16 +417,12 @@ std::optional<std::vector<double>> readLevels(const YAML::Node& node, Diagnostic
     return std::nullopt;
   }
   const size_t errorsBefore = diagnostics.items().size();
-  diagnostics.checkKeys(node, path, {"from", "to", "per_decade"});
-  double from = 1e-3, to = 10.0;
-  long long perDecade = 4;
-  SectionReader reader(node, path, diagnostics);
-  reader.quantity("from", Dimension::Pressure, from, positive, "must be > 0");
-  reader.quantity("to", Dimension::Pressure, to, positive, "must be > 0");
-  reader.integer("per_decade", perDecade, 1, kMaxPerDecade, "4");
+  LevelGrid grid;
+  readSection(levelGridKeys(), node, path, grid, diagnostics);
   if (diagnostics.items().size() != errorsBefore) return std::nullopt;
+  const auto [from, to, perDecade] = grid;
   if (!(from < to)) {
-    const YAML::Node where = reader.find("to").IsDefined() ? reader.find("to") : node;
+    const YAML::Node where = findKey(node, "to").IsDefined() ? findKey(node, "to") : node;
     diagnostics.add(where, joinKeyPath(path, "to"),
                     "must be greater than from, got from = " + pressureText(from) +
                         ", to = " + pressureText(to),
@@ -681,158 +438,320 @@ std::optional<std::vector<double>> readLevels(const YAML::Node& node, Diagnostic
   return defaultCompressionLevels(from, to, static_cast<int>(perDecade));
 }
 
-void readCompression(const YAML::Node& node, CompressionConfig& compression,
-                     Diagnostics& diagnostics) {
-  if (isWord(node, kNone)) {
-    compression.enabled = false;
-    return;
-  }
-  if (node.IsDefined() && node.IsScalar()) {
-    diagnostics.rejectNode(node, "compression", "must be a map of keys or none",
-                           "none, or keys enabled, control, levels, ...");
-    return;
-  }
-  diagnostics.checkKeys(
-      node, "compression",
-      {"enabled", "control", "levels", "stress_tolerance", "servo_gain", "servo_integral_gain",
-       "max_steps_per_level", "strain_per_step", "final_strain", "record_strain", "final_stress"});
-  if (!isMapOrAbsent(node)) return;
-  SectionReader reader(node, "compression", diagnostics);
-  reader.flag("enabled", compression.enabled);
-  reader.choice("control", compression.control, kControls, {"stress", "strain"});
-  const YAML::Node levels = findKey(node, "levels");
-  if (levels.IsDefined()) {
-    if (std::optional<std::vector<double>> read = readLevels(levels, diagnostics)) {
-      compression.levels = std::move(*read);
-    }
-  }
-  reader.quantity("stress_tolerance", Dimension::Dimensionless, compression.stressTolerance,
-                  positive, "must be > 0");
-  reader.quantity("servo_gain", Dimension::Dimensionless, compression.servoGain, upToOne,
-                  "must be in (0, 1]");
-  reader.quantity("servo_integral_gain", Dimension::Dimensionless, compression.servoIntegralGain,
-                  unitInterval, "must be in [0, 1]");
-  reader.integer("max_steps_per_level", compression.maxStepsPerLevel, 1,
-                 std::numeric_limits<long long>::max(), "100000");
-  reader.quantity("strain_per_step", Dimension::Dimensionless, compression.strainPerStep, openUnit,
-                  "must be in (0, 1)");
-  reader.quantity("final_strain", Dimension::Dimensionless, compression.finalStrain, openUnit,
-                  "must be in (0, 1)");
-  reader.quantity("record_strain", Dimension::Dimensionless, compression.recordStrain, positive,
-                  "must be > 0");
-  if (isWord(findKey(node, "final_stress"), kNone)) {
-    compression.finalStress = 0;
-  } else {
-    reader.quantity("final_stress", Dimension::Pressure, compression.finalStress, nonNegative,
-                    "must be >= 0 (0 or none: no stress limit)");
-  }
-}
+// ---------------------------------------------------------------------------------------
+// The tables, in the order of resolved.yaml.
 
-void readOutput(const YAML::Node& node, OutputConfig& output, Diagnostics& diagnostics) {
-  diagnostics.checkKeys(node, "output", {"states", "paraview", "log_interval"});
-  if (!isMapOrAbsent(node)) return;
-  SectionReader reader(node, "output", diagnostics);
-  reader.flag("states", output.states);
-  reader.flag("paraview", output.paraview);
-  // Wall-clock seconds, kept in SI.
-  reader.seconds("log_interval", output.logInterval);
-}
-
-void readCheckpoint(const YAML::Node& node, CheckpointConfig& checkpoint,
-                    Diagnostics& diagnostics) {
-  if (isWord(node, kNone)) {
-    checkpoint.enabled = false;
-    return;
-  }
-  if (node.IsDefined() && node.IsScalar()) {
-    diagnostics.rejectNode(node, "checkpoint", "must be a map of keys or none",
-                           "none, or keys enabled, every_steps, every_wall_time");
-    return;
-  }
-  diagnostics.checkKeys(node, "checkpoint", {"enabled", "every_steps", "every_wall_time"});
-  if (!isMapOrAbsent(node)) return;
-  SectionReader reader(node, "checkpoint", diagnostics);
-  reader.flag("enabled", checkpoint.enabled);
-  if (isWord(findKey(node, "every_steps"), kNone)) {
-    checkpoint.everySteps = 0;
-  } else {
-    reader.integer("every_steps", checkpoint.everySteps, 1, std::numeric_limits<long long>::max(),
-                   "10000");
-  }
-  // Wall-clock seconds, kept in SI.
-  if (isWord(findKey(node, "every_wall_time"), kNone)) {
-    checkpoint.everyWallTime = 0;
-  } else {
-    reader.seconds("every_wall_time", checkpoint.everyWallTime);
-  }
-}
-
-void readGuards(const YAML::Node& node, GuardParams& guards, Diagnostics& diagnostics) {
-  diagnostics.checkKeys(node, "guards", {"enabled", "max_overlap_fraction", "box_tolerance"});
-  if (!isMapOrAbsent(node)) return;
-  SectionReader reader(node, "guards", diagnostics);
-  reader.flag("enabled", guards.enabled);
-  reader.quantity("max_overlap_fraction", Dimension::Dimensionless, guards.maxOverlapFraction,
-                  positive, "must be > 0");
-  reader.quantity("box_tolerance", Dimension::Length, guards.boxTolerance, nonNegative,
-                  "must be >= 0");
-}
-
-// Wall-clock seconds as "10 s", "2 min", ... reading back exactly.
-std::string wallTimeText(double seconds) {
-  return exactText(seconds, {{60.0, "min"}, {3600.0, "h"}, {1.0, "s"}, {1e-3, "ms"}},
-                   [&](const std::string& text) {
-                     const Result<double> parsed = physics::parseQuantity(text, Dimension::Time);
-                     return parsed.ok() && parsed.value() / units::kSecond == seconds;
-                   });
-}
-
-// platelets.population as population_config.cpp reads it, every length exact in nm or um.
-YAML::Node describePopulation(const geometry::PopulationSpec& spec) {
-  const auto flowList = [](std::initializer_list<std::string> items) {
-    YAML::Node list(YAML::NodeType::Sequence);
-    list.SetStyle(YAML::EmitterStyle::Flow);
-    for (const std::string& item : items) list.push_back(item);
-    return list;
+const KeyTable<ScenarioConfig>& scenarioKeys() {
+  static const KeyTable<ScenarioConfig> table = {
+      customKey<ScenarioConfig>(
+          "name", readScenarioName,
+          [](const ScenarioConfig& config) { return YAML::Node(config.name); },
+          "a name for the run, a non-empty string")
+          .documentedAs("the file's stem"),
   };
-  YAML::Node node(YAML::NodeType::Map);
-  const geometry::DiameterDistribution& d = spec.diameter;
-  YAML::Node diameter(YAML::NodeType::Map);
-  diameter.SetStyle(YAML::EmitterStyle::Flow);
-  diameter["distribution"] = std::string(toString(d.law));
-  if (d.law == geometry::DiameterLaw::LogNormal) {
-    diameter["median"] = lengthText(d.median);
-    diameter["sigma_ln"] = shortest(d.sigmaLn);
-    diameter["min"] = lengthText(d.min);
-    diameter["max"] = lengthText(d.max);
-  } else {
-    YAML::Node diameters = flowList({}), fractions = flowList({});
-    for (const double value : d.diameters) diameters.push_back(lengthText(value));
-    for (const double value : d.fractions) fractions.push_back(shortest(value));
-    diameter["diameters"] = diameters;
-    diameter["fractions"] = fractions;
+  return table;
+}
+
+const KeyTable<PlateletsConfig>& plateletsKeys() {
+  using P = PlateletsConfig;
+  static const KeyTable<P> table = {
+      integerKey<P>("count", &P::count, 1, kMaxCount, "N_p, the number of platelets"),
+      customKey<P>("templates", readTemplates, describeTemplates,
+                   "paper (SPEC 2: 9 octagons), or a list of custom templates")
+          .documentedAs("paper"),
+      // Read with `templates` (readTemplates).
+      customKey<P>(
+          "population", nullptr,
+          [](const P& p) {
+            return p.population ? describePopulation(*p.population)
+                                : YAML::Node(YAML::NodeType::Undefined);
+          },
+          "a size distribution from which the templates are drawn")
+          .documentedAs("none"),
+      quantityKey<P>("area_um2", &P::area, kArea, ranges::kPositive,
+                     "planar area of every paper template, a bare number in um^2")
+          .writtenWhen(isPaperSet),
+      quantityKey<P>("thickness", &P::thickness, kLength, ranges::kPositive,
+                     "platelet thickness t of the paper templates")
+          .writtenWhen(isPaperSet),
+      quantityKey<P>("buoyant_density", &P::buoyantDensity, kDensity, ranges::kPositive,
+                     "density for the weight"),
+      quantityKey<P>("inertial_density", &P::inertialDensity, kDensity, ranges::kPositive,
+                     "density for the true mass and inertia"),
+  };
+  return table;
+}
+
+const KeyTable<BoxConfig>& boxKeys() {
+  using B = BoxConfig;
+  static const KeyTable<B> table = {
+      quantityKey<B>("initial_void_ratio", &B::initialVoidRatio, kNumber, ranges::kPositive,
+                     "void ratio e of the generated cloud"),
+      quantityKey<B>("lateral_size", &B::lateralSize, kLength, ranges::kPositive,
+                     "side of the square cross-section, or auto", kAutoZero),
+      integerKey<B>("seed", &B::seed, 0, kMaxLong, "random generator seed"),
+      quantityKey<B>("min_initial_gap", &B::minInitialGap, kLength, ranges::kNonNegative,
+                     "smallest solid-solid and solid-wall distance at generation"),
+      quantityKey<B>("wall_friction", &B::wallFriction, kNumber, ranges::kNonNegative,
+                     "platelet-wall Coulomb friction coefficient"),
+      choiceKey<B>("lateral", &B::periodic, kLateralPeriodic, kLateralNames,
+                   "walls: four side walls; periodic: x and y periodic"),
+      // Read after every section (readInitialState): it is checked against the templates.
+      customKey<B>(
+          "initial_state", nullptr,
+          [](const B& box) {
+            return YAML::Node(box.initialState.empty() ? std::string(kNone) : box.initialState);
+          },
+          "a state file of SPEC 12 to start from, or none")
+          .documentedAs("none"),
+  };
+  return table;
+}
+
+const KeyTable<IntegratorConfig>& integratorKeys() {
+  using I = IntegratorConfig;
+  static const KeyTable<I> table = {
+      enumKey<I>("mode", &I::mode, kModes, "quasi_static (relaxation to rest) or dynamic"),
+      enumKey<I>("relaxation", &I::relaxation, kRelaxations, "how quasi_static relaxes the bed"),
+      quantityKey<I>("local_damping", &I::localDamping, kNumber, ranges::kBelowOne,
+                     "alpha of PFC's local non-viscous damping"),
+      quantityKey<I>("time_step", &I::timeStep, {Dimension::Time, kTimeUnits}, ranges::kPositive,
+                     "the step, or auto", kAutoZero),
+      quantityKey<I>("skin", &I::skin, kLength, ranges::kPositive,
+                     "broad-phase skin beyond the cut-off"),
+      quantityKey<I>("free_step", &I::freeStep, kLength, ranges::kPositive,
+                     "largest displacement per step of a body with no neighbour"),
+      quantityKey<I>("near_step_fraction", &I::nearStepFraction, kNumber, ranges::kUpToOne,
+                     "largest displacement per step of an interacting body, over d_m"),
+      quantityKey<I>("gravity", &I::gravity, {Dimension::Acceleration, kAccelerationUnits},
+                     ranges::kNonNegative, "acceleration of gravity, along -z"),
+      quantityKey<I>("stiffness_safety", &I::stiffnessSafety, kNumber, ranges::kPositive,
+                     "s in the scaled mass s k dt^2"),
+      quantityKey<I>("soft_mode_floor", &I::softModeFloor, kNumber, ranges::kNonNegative,
+                     "block, fire: lightest mode of a body's mass, over its mean stiffness"),
+  };
+  return table;
+}
+
+const KeyTable<RestConfig>& restKeys() {
+  using R = RestConfig;
+  static const KeyTable<R> table = {
+      quantityKey<R>("mean_force_ratio", &R::meanForceRatio, kNumber, ranges::kPositive,
+                     "sum |F_i| / sum S_i below this"),
+      quantityKey<R>("max_force_ratio", &R::maxForceRatio, kNumber, ranges::kPositive,
+                     "max_i max(|F_i|, |M_i|/R_b) / mean_i S_i below this"),
+      quantityKey<R>("max_step", &R::maxStep, kLength, ranges::kPositive,
+                     "no point of any platelet moved more than this in the last step"),
+      integerKey<R>("check_every", &R::checkEvery, 1, kMaxInt, "steps between checks"),
+  };
+  return table;
+}
+
+const KeyTable<SedimentationConfig>& sedimentationKeys() {
+  using S = SedimentationConfig;
+  static const KeyTable<S> table = {
+      flagKey<S>("enabled", &S::enabled, "false: no sedimentation step"),
+      integerKey<S>("max_steps", &S::maxSteps, 1, kMaxLong,
+                    "the stage stops after this many steps"),
+      integerKey<S>("record_every", &S::recordEvery, 1, kMaxInt,
+                    "steps between rows of sedimentation.csv"),
+  };
+  return table;
+}
+
+const KeyTable<CompressionConfig>& compressionKeys() {
+  using C = CompressionConfig;
+  static const KeyTable<C> table = {
+      flagKey<C>("enabled", &C::enabled, "true or false"),
+      enumKey<C>("control", &C::control, kControls, "stress (load steps) or strain"),
+      customKey<C>(
+          "levels",
+          [](SectionReader& reader, C& compression) {
+            const YAML::Node levels = reader.find("levels");
+            if (!levels.IsDefined()) return;
+            if (std::optional<std::vector<double>> read =
+                    readLevels(levels, reader.diagnostics())) {
+              compression.levels = std::move(*read);
+            }
+          },
+          // Always the list, in kPa.
+          [](const C& compression) {
+            YAML::Node levels(YAML::NodeType::Sequence);
+            for (const double level : compression.levels) levels.push_back(levelText(level));
+            return levels;
+          },
+          "stress control: the target vertical stresses")
+          .documentedAs("{from: 1 kPa, to: 10 MPa, per_decade: 4}"),
+      quantityKey<C>("stress_tolerance", &C::stressTolerance, kNumber, ranges::kPositive,
+                     "equilibrium at a level: |<p_top> - target| / target below this"),
+      quantityKey<C>("servo_gain", &C::servoGain, kNumber, ranges::kUpToOne,
+                     "fraction of the stress error corrected per step"),
+      quantityKey<C>("servo_integral_gain", &C::servoIntegralGain, kNumber, ranges::kUnitInterval,
+                     "fraction of the stress error added per step to the follow rate"),
+      integerKey<C>("max_steps_per_level", &C::maxStepsPerLevel, 1, kMaxLong,
+                    "a level stops after this many steps"),
+      quantityKey<C>("strain_per_step", &C::strainPerStep, kNumber, ranges::kOpenUnit,
+                     "strain control: top-wall strain increment per step"),
+      quantityKey<C>("final_strain", &C::finalStrain, kNumber, ranges::kOpenUnit,
+                     "strain control: stop at this vertical strain"),
+      quantityKey<C>("record_strain", &C::recordStrain, kNumber, ranges::kPositive,
+                     "strain control: record a state every this much strain"),
+      quantityKey<C>(
+          "final_stress", &C::finalStress, kPressure,
+          Range{ranges::kNonNegative.accepts, "must be >= 0 (0 or none: no stress limit)"},
+          "strain control: also stop at this vertical stress, or none", kNoneZero),
+  };
+  return table;
+}
+
+const KeyTable<OutputConfig>& outputKeys() {
+  using O = OutputConfig;
+  static const KeyTable<O> table = {
+      flagKey<O>("states", &O::states, "write states/NAME.csv for every recorded state"),
+      flagKey<O>("paraview", &O::paraview, "write the ParaView files of the platelets"),
+      quantityKey<O>("log_interval", &O::logInterval, kLogInterval, ranges::kPositive,
+                     "wall-clock time between progress lines when not on a terminal"),
+  };
+  return table;
+}
+
+const KeyTable<CheckpointConfig>& checkpointKeys() {
+  using K = CheckpointConfig;
+  static const KeyTable<K> table = {
+      flagKey<K>("enabled", &K::enabled, "true or false"),
+      integerKey<K>("every_steps", &K::everySteps, 1, kMaxLong,
+                    "a periodic checkpoint after this many steps, or none", kNoneZero),
+      quantityKey<K>("every_wall_time", &K::everyWallTime, kWallTime, ranges::kPositive,
+                     "a periodic checkpoint after this much wall-clock time, or none", kNoneZero),
+  };
+  return table;
+}
+
+const KeyTable<GuardParams>& guardsKeys() {
+  using G = GuardParams;
+  static const KeyTable<G> table = {
+      flagKey<G>("enabled", &G::enabled, "true or false"),
+      quantityKey<G>("max_overlap_fraction", &G::maxOverlapFraction, kNumber, ranges::kPositive,
+                     "largest overlap, as a fraction of the thinner platelet's thickness"),
+      quantityKey<G>("box_tolerance", &G::boxTolerance, kLength, ranges::kNonNegative,
+                     "how far a centroid may lie beyond a wall's inner face"),
+  };
+  return table;
+}
+
+// compression: and checkpoint: also take `none` (the stage, or checkpoints, off).
+template <class C>
+void readSwitchableSection(const KeyTable<C>& table, const YAML::Node& node,
+                           const std::string& path, C& config, Diagnostics& diagnostics) {
+  if (isWord(node, kNone)) {
+    config.enabled = false;
+    return;
   }
-  node["diameter"] = diameter;
-  node["aspect_ratio"] = flowList({shortest(spec.minAspectRatio), shortest(spec.maxAspectRatio)});
-  const geometry::ThicknessLaw& t = spec.thickness;
-  if (t.powerLaw) {
-    YAML::Node law(YAML::NodeType::Map);
-    law.SetStyle(YAML::EmitterStyle::Flow);
-    law["reference_thickness"] = lengthText(t.reference);
-    law["reference_diameter"] = lengthText(t.referenceDiameter);
-    law["exponent"] = shortest(t.exponent);
-    node["thickness"] = law;
-  } else {
-    node["thickness"] = lengthText(t.reference);
+  if (node.IsDefined() && node.IsScalar()) {
+    // The first three keys, "..." if there are more.
+    const std::vector<std::string_view> names = keyNames(table);
+    const std::size_t shown = std::min<std::size_t>(names.size(), 3);
+    diagnostics.rejectNode(node, path, "must be a map of keys or none",
+                           "none, or keys " + joinKeyNames(std::span(names).first(shown)) +
+                               (names.size() > shown ? ", ..." : ""));
+    return;
   }
-  node["shape"] = std::string(toString(spec.shape));
-  if (spec.shape == geometry::PopulationShape::RandomConvex) {
-    node["vertices"] =
-        flowList({std::to_string(spec.minVertices), std::to_string(spec.maxVertices)});
+  readSection(table, node, path, config, diagnostics);
+}
+
+// ---------------------------------------------------------------------------------------
+// The sections of a scenario file, in order: reading, description and documentation.
+
+struct ScenarioSection {
+  std::string_view name;
+  // Reads the section `name` of the file's root map.
+  void (*read)(const YAML::Node& root, std::string_view name, ScenarioConfig& config,
+               Diagnostics& diagnostics);
+  YAML::Node (*describe)(const ScenarioConfig& config);
+  std::vector<KeyDoc> (*document)();
+};
+
+// A section read by its table into the member `Member` of the scenario.
+template <class C, const KeyTable<C>& (*Keys)(), C ScenarioConfig::*Member>
+struct TableSection {
+  static void read(const YAML::Node& root, std::string_view name, ScenarioConfig& config,
+                   Diagnostics& diagnostics) {
+    readSection(Keys(), findKey(root, name), std::string(name), config.*Member, diagnostics);
   }
-  node["templates"] = std::to_string(spec.templateCount);
-  node["seed"] = std::to_string(spec.seed);
-  return node;
+  // compression: and checkpoint: also take `none`.
+  static void readSwitchable(const YAML::Node& root, std::string_view name, ScenarioConfig& config,
+                             Diagnostics& diagnostics) {
+    readSwitchableSection(Keys(), findKey(root, name), std::string(name), config.*Member,
+                          diagnostics);
+  }
+  static YAML::Node describe(const ScenarioConfig& config) {
+    return describeSection(Keys(), config.*Member);
+  }
+  static std::vector<KeyDoc> document() { return documentKeys(Keys(), C{}); }
+  static constexpr ScenarioSection section(std::string_view name) {
+    return {name, read, describe, document};
+  }
+  static constexpr ScenarioSection switchableSection(std::string_view name) {
+    return {name, readSwitchable, describe, document};
+  }
+};
+
+using Platelets = TableSection<PlateletsConfig, plateletsKeys, &ScenarioConfig::platelets>;
+using Box = TableSection<BoxConfig, boxKeys, &ScenarioConfig::box>;
+using Integrator = TableSection<IntegratorConfig, integratorKeys, &ScenarioConfig::integrator>;
+using Rest = TableSection<RestConfig, restKeys, &ScenarioConfig::rest>;
+using Sedimentation =
+    TableSection<SedimentationConfig, sedimentationKeys, &ScenarioConfig::sedimentation>;
+using Compression = TableSection<CompressionConfig, compressionKeys, &ScenarioConfig::compression>;
+using Output = TableSection<OutputConfig, outputKeys, &ScenarioConfig::output>;
+using Checkpoint = TableSection<CheckpointConfig, checkpointKeys, &ScenarioConfig::checkpoint>;
+using Guards = TableSection<GuardParams, guardsKeys, &ScenarioConfig::guards>;
+
+// In the order of reading and of resolved.yaml.
+const ScenarioSection kSections[] = {
+    {"scenario",
+     [](const YAML::Node& root, std::string_view name, ScenarioConfig& config,
+        Diagnostics& diagnostics) {
+       readSection(scenarioKeys(), findKey(root, name), std::string(name), config, diagnostics);
+     },
+     [](const ScenarioConfig& config) { return describeSection(scenarioKeys(), config); },
+     [] { return documentKeys(scenarioKeys(), ScenarioConfig{}); }},
+    Platelets::section("platelets"),
+    {"box",
+     [](const YAML::Node& root, std::string_view name, ScenarioConfig& config,
+        Diagnostics& diagnostics) {
+       Box::read(root, name, config, diagnostics);
+       // After box: a population's seed defaults to box.seed.
+       resolvePopulation(findKey(root, "platelets"), config, diagnostics);
+     },
+     Box::describe, Box::document},
+    {"medium",
+     [](const YAML::Node& root, std::string_view name, ScenarioConfig& config,
+        Diagnostics& diagnostics) {
+       config.medium = readMedium(findKey(root, name), std::string(name), diagnostics);
+     },
+     [](const ScenarioConfig& config) { return describeMedium(config.medium); },
+     [] { return documentKeys(mediumKeys(), physics::MediumParams{}); }},
+    {"interaction",
+     [](const YAML::Node& root, std::string_view name, ScenarioConfig& config,
+        Diagnostics& diagnostics) {
+       config.interaction = readInteraction(findKey(root, name), std::string(name), diagnostics);
+     },
+     [](const ScenarioConfig& config) { return describeInteraction(config.interaction); },
+     [] { return documentKeys(interactionKeys(), physics::InteractionParams{}); }},
+    Integrator::section("integrator"),
+    Rest::section("rest"),
+    Sedimentation::section("sedimentation"),
+    Compression::switchableSection("compression"),
+    Output::section("output"),
+    Checkpoint::switchableSection("checkpoint"),
+    Guards::section("guards"),
+};
+
+std::vector<std::string_view> sectionNames() {
+  std::vector<std::string_view> names;
+  for (const ScenarioSection& section : kSections) names.push_back(section.name);
+  return names;
 }
 
 }  // namespace
@@ -903,36 +822,19 @@ std::optional<ScenarioConfig> scenarioConfigFromYaml(const YAML::Node& root,
                                                      const std::string& path,
                                                      Diagnostics& diagnostics) {
   const size_t errorsBefore = diagnostics.items().size();
+  const std::vector<std::string_view> names = sectionNames();
   if (root.IsDefined() && !root.IsNull() && !root.IsMap()) {
-    diagnostics.rejectNode(
-        root, "",
-        "the file must be a map with keys scenario, platelets, box, medium, "
-        "interaction, integrator, rest, sedimentation, compression, output, checkpoint, "
-        "guards",
-        "a scenario file (docs/input-reference.md)");
+    diagnostics.rejectNode(root, "", "the file must be a map with keys " + joinKeyNames(names),
+                           "a scenario file (docs/input-reference.md)");
     return std::nullopt;
   }
-  diagnostics.checkKeys(root, "",
-                        {"scenario", "platelets", "box", "medium", "interaction", "integrator",
-                         "rest", "sedimentation", "compression", "output", "checkpoint", "guards"});
+  diagnostics.checkKeys(root, "", names);
 
   ScenarioConfig config;
   config.sourceFile = path;
   config.name = std::filesystem::path(path).stem().string();
-  readScenario(findKey(root, "scenario"), config, diagnostics);
-  readPlatelets(findKey(root, "platelets"), config.platelets, diagnostics);
-  readBox(findKey(root, "box"), config.box, diagnostics);
-  // After box: a population's seed defaults to box.seed.
-  resolvePopulation(findKey(root, "platelets"), config, diagnostics);
-  config.medium = readMedium(findKey(root, "medium"), "medium", diagnostics);
-  config.interaction = readInteraction(findKey(root, "interaction"), "interaction", diagnostics);
-  readIntegrator(findKey(root, "integrator"), config.integrator, diagnostics);
-  readRest(findKey(root, "rest"), config.rest, diagnostics);
-  readSedimentation(findKey(root, "sedimentation"), config.sedimentation, diagnostics);
-  readCompression(findKey(root, "compression"), config.compression, diagnostics);
-  readOutput(findKey(root, "output"), config.output, diagnostics);
-  readCheckpoint(findKey(root, "checkpoint"), config.checkpoint, diagnostics);
-  readGuards(findKey(root, "guards"), config.guards, diagnostics);
+  for (const ScenarioSection& section : kSections)
+    section.read(root, section.name, config, diagnostics);
   // After platelets: the state is checked against the scenario's templates and count.
   if (diagnostics.items().size() == errorsBefore) {
     readInitialState(findKey(root, "platelets"), findKey(root, "box"), path, config, diagnostics);
@@ -970,147 +872,18 @@ std::vector<geometry::Prism> plateletTemplates(const PlateletsConfig& platelets)
 
 YAML::Node describeScenario(const ScenarioConfig& config) {
   YAML::Node root(YAML::NodeType::Map);
-
-  YAML::Node scenario(YAML::NodeType::Map);
-  scenario["name"] = config.name;
-  root["scenario"] = scenario;
-
-  const PlateletsConfig& p = config.platelets;
-  YAML::Node platelets(YAML::NodeType::Map);
-  platelets["count"] = std::to_string(p.count);
-  if (p.population) {
-    // The distribution, not its draw: reading it back draws bitwise the same shapes.
-    platelets["population"] = describePopulation(*p.population);
-  } else if (p.templates == "custom") {
-    // Every vertex in nm with 17 significant digits: read back to the same double.
-    YAML::Node list(YAML::NodeType::Sequence);
-    for (const TemplateShape& shape : p.shapes) {
-      YAML::Node entry(YAML::NodeType::Map);
-      YAML::Node polygon(YAML::NodeType::Sequence);
-      for (const Vec2& v : shape.polygon) {
-        YAML::Node vertex(YAML::NodeType::Sequence);
-        vertex.SetStyle(YAML::EmitterStyle::Flow);
-        vertex.push_back(shortest(v.x()));
-        vertex.push_back(shortest(v.y()));
-        polygon.push_back(vertex);
-      }
-      polygon.SetStyle(YAML::EmitterStyle::Flow);
-      entry["polygon"] = polygon;
-      entry["polygon_unit"] = "nm";
-      entry["thickness"] = lengthText(shape.thickness);
-      entry["weight"] = shortest(shape.weight);
-      list.push_back(entry);
-    }
-    platelets["templates"] = list;
-  } else {
-    platelets["templates"] = p.templates;
-    platelets["area_um2"] =
-        exactText(p.area, {{kSquareMicrometre, ""}}, [&](const std::string& text) {
-          const Result<double> parsed =
-              physics::parseQuantity(text, Dimension::Dimensionless, kSquareMicrometre);
-          return parsed.ok() && parsed.value() == p.area;
-        });
-    platelets["thickness"] = lengthText(p.thickness);
-  }
-  platelets["buoyant_density"] =
-      quantityText(p.buoyantDensity, Dimension::Density, {{units::kKgPerM3, "kg/m^3"}});
-  platelets["inertial_density"] =
-      quantityText(p.inertialDensity, Dimension::Density, {{units::kKgPerM3, "kg/m^3"}});
-  root["platelets"] = platelets;
-
-  const BoxConfig& b = config.box;
-  YAML::Node box(YAML::NodeType::Map);
-  box["initial_void_ratio"] = shortest(b.initialVoidRatio);
-  box["lateral_size"] = b.lateralSize > 0 ? lengthText(b.lateralSize) : std::string(kAuto);
-  box["seed"] = std::to_string(b.seed);
-  box["min_initial_gap"] = lengthText(b.minInitialGap);
-  box["wall_friction"] = shortest(b.wallFriction);
-  box["lateral"] = b.periodic ? "periodic" : "walls";
-  box["initial_state"] = b.initialState.empty() ? std::string(kNone) : b.initialState;
-  root["box"] = box;
-
-  root["medium"] = describeMedium(config.medium);
-  root["interaction"] = describeInteraction(config.interaction);
-
-  const IntegratorConfig& i = config.integrator;
-  YAML::Node integrator(YAML::NodeType::Map);
-  integrator["mode"] = std::string(toString(i.mode));
-  integrator["relaxation"] = std::string(toString(i.relaxation));
-  integrator["local_damping"] = shortest(i.localDamping);
-  integrator["time_step"] =
-      i.timeStep > 0 ? quantityText(i.timeStep, Dimension::Time,
-                                    {{1.0, "ns"}, {1e3, "us"}, {1e-3, "ps"}, {1e6, "ms"}})
-                     : std::string(kAuto);
-  integrator["skin"] = lengthText(i.skin);
-  integrator["free_step"] = lengthText(i.freeStep);
-  integrator["near_step_fraction"] = shortest(i.nearStepFraction);
-  integrator["gravity"] =
-      quantityText(i.gravity, Dimension::Acceleration,
-                   {{units::kMetre / (units::kSecond * units::kSecond), "m/s^2"}});
-  integrator["stiffness_safety"] = shortest(i.stiffnessSafety);
-  integrator["soft_mode_floor"] = shortest(i.softModeFloor);
-  root["integrator"] = integrator;
-
-  const RestConfig& rc = config.rest;
-  YAML::Node rest(YAML::NodeType::Map);
-  rest["mean_force_ratio"] = shortest(rc.meanForceRatio);
-  rest["max_force_ratio"] = shortest(rc.maxForceRatio);
-  rest["max_step"] = lengthText(rc.maxStep);
-  rest["check_every"] = std::to_string(rc.checkEvery);
-  root["rest"] = rest;
-
-  const SedimentationConfig& s = config.sedimentation;
-  YAML::Node sedimentation(YAML::NodeType::Map);
-  sedimentation["enabled"] = s.enabled;
-  sedimentation["max_steps"] = std::to_string(s.maxSteps);
-  sedimentation["record_every"] = std::to_string(s.recordEvery);
-  root["sedimentation"] = sedimentation;
-
-  const CompressionConfig& c = config.compression;
-  YAML::Node compression(YAML::NodeType::Map);
-  compression["enabled"] = c.enabled;
-  compression["control"] = std::string(toString(c.control));
-  YAML::Node levels(YAML::NodeType::Sequence);
-  for (const double level : c.levels) levels.push_back(levelText(level));
-  compression["levels"] = levels;
-  compression["stress_tolerance"] = shortest(c.stressTolerance);
-  compression["servo_gain"] = shortest(c.servoGain);
-  compression["servo_integral_gain"] = shortest(c.servoIntegralGain);
-  compression["max_steps_per_level"] = std::to_string(c.maxStepsPerLevel);
-  compression["strain_per_step"] = shortest(c.strainPerStep);
-  compression["final_strain"] = shortest(c.finalStrain);
-  compression["record_strain"] = shortest(c.recordStrain);
-  compression["final_stress"] =
-      c.finalStress > 0 ? pressureText(c.finalStress) : std::string(kNone);
-  root["compression"] = compression;
-
-  const OutputConfig& o = config.output;
-  YAML::Node output(YAML::NodeType::Map);
-  output["states"] = o.states;
-  output["paraview"] = o.paraview;
-  // Seconds (SI), read back as parseQuantity(text) / kSecond.
-  output["log_interval"] = exactText(
-      o.logInterval, {{1.0, "s"}, {60.0, "min"}, {1e-3, "ms"}}, [&](const std::string& text) {
-        const Result<double> parsed = physics::parseQuantity(text, Dimension::Time);
-        return parsed.ok() && parsed.value() / units::kSecond == o.logInterval;
-      });
-  root["output"] = output;
-
-  const CheckpointConfig& k = config.checkpoint;
-  YAML::Node checkpoint(YAML::NodeType::Map);
-  checkpoint["enabled"] = k.enabled;
-  checkpoint["every_steps"] = k.everySteps > 0 ? std::to_string(k.everySteps) : std::string(kNone);
-  checkpoint["every_wall_time"] =
-      k.everyWallTime > 0 ? wallTimeText(k.everyWallTime) : std::string(kNone);
-  root["checkpoint"] = checkpoint;
-
-  const GuardParams& g = config.guards;
-  YAML::Node guards(YAML::NodeType::Map);
-  guards["enabled"] = g.enabled;
-  guards["max_overlap_fraction"] = shortest(g.maxOverlapFraction);
-  guards["box_tolerance"] = lengthText(g.boxTolerance);
-  root["guards"] = guards;
+  for (const ScenarioSection& section : kSections)
+    root[std::string(section.name)] = section.describe(config);
   return root;
+}
+
+std::vector<SectionDoc> scenarioSectionDocs() {
+  std::vector<SectionDoc> docs;
+  for (const ScenarioSection& section : kSections)
+    docs.push_back({std::string(section.name), section.document()});
+  docs.push_back(
+      {"platelets.population", documentKeys(populationKeys(), geometry::PopulationSpec{})});
+  return docs;
 }
 
 }  // namespace claydem::engine

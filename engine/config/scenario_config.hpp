@@ -1,7 +1,8 @@
 // Input of `claydem run SCENARIO.yaml` (SPEC 1, 9-12): the platelets and the box, the
 // shared `medium:` and `interaction:` sections, the integrator and the two stages of the
-// protocol (sedimentation, then one-dimensional compression). Every key, its unit and its
-// default are listed in docs/input-reference.md; every artificial parameter of the
+// protocol (sedimentation, then one-dimensional compression). Every key, its unit, range and
+// default are in one table per section (scenario_config.cpp, key_table.hpp), and listed in
+// docs/input-reference.md (checked against the tables by a test); every artificial parameter of the
 // quasi-static scheme is a key here with a documented default (docs/engine.md). Every
 // section and every key may be omitted (an empty file is the paper's scenario).
 //
@@ -52,6 +53,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/config/key_table.hpp"
 #include "engine/config/yaml_diagnostics.hpp"
 #include "engine/core/guards.hpp"
 #include "geometry/population.hpp"
@@ -240,5 +242,9 @@ std::optional<ScenarioConfig> scenarioConfigFromYaml(const YAML::Node& root,
 // The resolved configuration with every default and unit (written to the run folder as
 // resolved.yaml; loadScenarioConfig reads it back to the same values).
 YAML::Node describeScenario(const ScenarioConfig& config);
+
+// The sections of a scenario file in order, each with its documented keys (from the key
+// tables; docs/input-reference.md is checked against them).
+std::vector<SectionDoc> scenarioSectionDocs();
 
 }  // namespace claydem::engine

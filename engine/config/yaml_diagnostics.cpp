@@ -22,15 +22,6 @@ std::string quoted(const std::string& text) {
   return out;
 }
 
-std::string joinList(std::initializer_list<std::string_view> items) {
-  std::string out;
-  for (std::string_view item : items) {
-    if (!out.empty()) out += ", ";
-    out += item;
-  }
-  return out;
-}
-
 const char* kindName(const YAML::Node& node) {
   switch (node.Type()) {
     case YAML::NodeType::Sequence:
@@ -64,6 +55,15 @@ std::string describeNode(const YAML::Node& node) {
 }
 
 }  // namespace
+
+std::string joinKeyNames(std::span<const std::string_view> names) {
+  std::string out;
+  for (const std::string_view name : names) {
+    if (!out.empty()) out += ", ";
+    out += name;
+  }
+  return out;
+}
 
 std::string joinKeyPath(const std::string& path, std::string_view key) {
   if (path.empty()) return std::string(key);
@@ -106,10 +106,11 @@ std::string Diagnostics::format() const {
 }
 
 bool Diagnostics::checkKeys(const YAML::Node& map, const std::string& path,
-                            std::initializer_list<std::string_view> known) {
+                            std::span<const std::string_view> known) {
   if (!map.IsDefined() || map.IsNull()) return true;
   if (!map.IsMap()) {
-    add(map, path, "must be a map of keys, got " + describeNode(map), "keys " + joinList(known));
+    add(map, path, "must be a map of keys, got " + describeNode(map),
+        "keys " + joinKeyNames(known));
     return false;
   }
   bool ok = true;
@@ -118,7 +119,7 @@ bool Diagnostics::checkKeys(const YAML::Node& map, const std::string& path,
     const YAML::Node& keyNode = entry.first;
     if (!keyNode.IsScalar()) {
       add(keyNode, path, "a key must be a plain name, got " + describeNode(keyNode),
-          "keys " + joinList(known));
+          "keys " + joinKeyNames(known));
       ok = false;
       continue;
     }
@@ -130,7 +131,7 @@ bool Diagnostics::checkKeys(const YAML::Node& map, const std::string& path,
             "unknown key '" + key + "' (did you mean '" + nearest + "'?)");
       } else {
         add(keyNode, joinKeyPath(path, key), "unknown key '" + key + "'",
-            "one of " + joinList(known));
+            "one of " + joinKeyNames(known));
       }
       ok = false;
     } else if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
@@ -236,9 +237,9 @@ std::optional<long long> Diagnostics::integer(const YAML::Node& map, std::string
 
 std::optional<std::string> Diagnostics::choice(const YAML::Node& map, std::string_view key,
                                                const std::string& path,
-                                               std::initializer_list<std::string_view> allowed,
+                                               std::span<const std::string_view> allowed,
                                                std::optional<std::string> fallback) {
-  const std::string expected = "one of " + joinList(allowed);
+  const std::string expected = "one of " + joinKeyNames(allowed);
   const YAML::Node present = findKey(map, key);
   if (!present.IsDefined()) {
     if (!fallback) missing(map, key, path, expected);
@@ -269,7 +270,7 @@ int editDistance(std::string_view a, std::string_view b) {
   return previous[b.size()];
 }
 
-std::string nearestKey(std::string_view key, std::initializer_list<std::string_view> known) {
+std::string nearestKey(std::string_view key, std::span<const std::string_view> known) {
   const int limit = std::max(2, static_cast<int>(key.size()) / 2);
   std::string_view best;
   int bestDistance = limit + 1;

@@ -12,6 +12,7 @@
 
 #include <initializer_list>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -48,7 +49,11 @@ class Diagnostics {
   // ("did you mean 'thickness'?"), and duplicate keys. Reports a node that is not a map;
   // an absent or empty node (an omitted section) is accepted. Returns true if all is well.
   bool checkKeys(const YAML::Node& map, const std::string& path,
-                 std::initializer_list<std::string_view> known);
+                 std::span<const std::string_view> known);
+  bool checkKeys(const YAML::Node& map, const std::string& path,
+                 std::initializer_list<std::string_view> known) {
+    return checkKeys(map, path, std::span(known.begin(), known.size()));
+  }
 
   // Typed readers: return nullopt (after recording a diagnostic) when the value is
   // malformed; return `fallback` when the key is absent. Quantities are returned in
@@ -62,8 +67,14 @@ class Diagnostics {
                                    const std::string& path, std::optional<long long> fallback);
   std::optional<std::string> choice(const YAML::Node& map, std::string_view key,
                                     const std::string& path,
-                                    std::initializer_list<std::string_view> allowed,
+                                    std::span<const std::string_view> allowed,
                                     std::optional<std::string> fallback);
+  std::optional<std::string> choice(const YAML::Node& map, std::string_view key,
+                                    const std::string& path,
+                                    std::initializer_list<std::string_view> allowed,
+                                    std::optional<std::string> fallback) {
+    return choice(map, key, path, std::span(allowed.begin(), allowed.size()), std::move(fallback));
+  }
 
   // Parses one node (a list element, a range bound) as a quantity; records a diagnostic
   // under `keyPath` and returns nullopt if it is not a valid scalar quantity.
@@ -93,13 +104,18 @@ class Diagnostics {
 // The value of `key` in `map`, or an undefined node if the key is absent or `map` is not a
 // map. Never inserts (unlike yaml-cpp's non-const operator[]) and never throws.
 YAML::Node findKey(const YAML::Node& map, std::string_view key);
+// "a, b, c": names of keys, sections or choices, for messages.
+std::string joinKeyNames(std::span<const std::string_view> names);
 // "path.key", or "key" at the top level (empty path).
 std::string joinKeyPath(const std::string& path, std::string_view key);
 
 // Levenshtein distance; used to suggest the nearest known key.
 int editDistance(std::string_view a, std::string_view b);
 // The element of `known` nearest to `key`, or empty if none is close (distance > max(2, |key|/2)).
-std::string nearestKey(std::string_view key, std::initializer_list<std::string_view> known);
+std::string nearestKey(std::string_view key, std::span<const std::string_view> known);
+inline std::string nearestKey(std::string_view key, std::initializer_list<std::string_view> known) {
+  return nearestKey(key, std::span(known.begin(), known.size()));
+}
 
 // Loads a YAML file; on a syntax error records it (with line and column) and returns nullopt.
 std::optional<YAML::Node> loadYamlFile(const std::string& path, Diagnostics& diagnostics);

@@ -589,7 +589,7 @@ TEST_F(ScenarioFile, FileThatIsNotAScenario) {
             "s.yaml:1:12: platelets: must be a map of keys, got \"5\" (expected keys count, "
             "templates, population, area_um2, thickness, buoyant_density, inertial_density)\n"
             "s.yaml:2:6: box: must be a map of keys, got a list (expected keys "
-            "initial_void_ratio, lateral_size, lateral, seed, min_initial_gap, wall_friction, "
+            "initial_void_ratio, lateral_size, seed, min_initial_gap, wall_friction, lateral, "
             "initial_state)\n");
 }
 
