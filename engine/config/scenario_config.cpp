@@ -9,6 +9,7 @@
 // configuration.
 #include "engine/config/scenario_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -335,6 +336,30 @@ void readInitialState(const YAML::Node& platelets, const YAML::Node& box,
       return;
     }
     break;
+  }
+  // Side walls: a state of a periodic run (box.lateral: periodic) has platelets that cross the
+  // cell's sides, which a walled box would start with half inside a wall. Refused when a
+  // vertex lies beyond a side wall by more than half its platelet's thickness (the default
+  // deep-overlap guard's limit; a walled run's own states are far within it).
+  if (!config.box.periodic) {
+    const Configuration& c = state.value();
+    for (std::size_t k = 0; k < c.size(); ++k) {
+      const geometry::Prism& prism = templates[static_cast<std::size_t>(c.templateIds[k])];
+      double beyond = 0;
+      for (const Vec3& v : prism.vertices()) {
+        const Vec3 x = c.pose(k).toWorld(v);
+        for (int a = 0; a < 2; ++a)
+          beyond = std::max({beyond, c.box.lower[a] - x[a], x[a] - c.box.upper[a]});
+      }
+      if (beyond > 0.5 * prism.thickness()) {
+        std::ostringstream message;
+        message << file.string() << ": platelet " << k << " reaches " << beyond
+                << " nm beyond a side wall of the state's box, more than half its thickness: a "
+                   "state of a periodic run? Give box.lateral: periodic for it";
+        diagnostics.add(node, key, message.str(), expected);
+        return;
+      }
+    }
   }
   const int count = static_cast<int>(ids.size());
   const YAML::Node given = findKey(platelets, "count");

@@ -520,6 +520,29 @@ TEST_F(ScenarioFile, BoxLateralIsWallsOrPeriodicInACellWideEnough) {
 
 // box.initial_state: a state file of SPEC 12, relative to the scenario's folder, checked on
 // loading; the count follows it and the resolved scenario keeps the absolute path.
+// A state of a periodic run (a platelet crossing a side of the cell) starts a periodic run,
+// and is refused for a box with side walls: the platelet would start half inside a wall.
+TEST_F(ScenarioFile, APeriodicStateNeedsAPeriodicBox) {
+  Configuration state;
+  state.box.lower = Vec3::Zero();
+  state.box.upper = Vec3(2500, 2500, 3000);
+  state.templateIds = {0, 0};
+  state.positions = {Vec3(1000, 1000, 300), Vec3(2400, 1000, 300)};  // 2nd: ~370 nm beyond x
+  state.orientations = {Quat::Identity(), Quat::Identity()};
+  std::filesystem::create_directories(folder_ / "run" / "states");
+  write("run/states/p.csv", stateCsv(state));
+  EXPECT_TRUE(load("box: {initial_state: run/states/p.csv, lateral: periodic}\n").has_value())
+      << errors;
+  EXPECT_FALSE(load("box: {initial_state: run/states/p.csv}\n"));
+  EXPECT_NE(errors.find("s.yaml:1:22: box.initial_state: "), std::string::npos) << errors;
+  EXPECT_NE(errors.find("platelet 1 reaches 3"), std::string::npos) << errors;
+  EXPECT_NE(errors.find("a state of a periodic run? Give box.lateral: periodic"), std::string::npos)
+      << errors;
+  state.positions[1].x() = 2000;  // inside again
+  write("run/states/p.csv", stateCsv(state));
+  EXPECT_TRUE(load("box: {initial_state: run/states/p.csv}\n").has_value()) << errors;
+}
+
 TEST_F(ScenarioFile, InitialStateIsCheckedWhenTheScenarioIsLoaded) {
   Configuration state;
   state.box.lower = Vec3::Zero();
