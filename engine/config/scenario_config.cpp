@@ -257,7 +257,7 @@ bool isPaperSet(const PlateletsConfig& p) { return p.templates != "custom"; }
 // box.lateral: periodic needs a cell wider than periodicMinimumWidth (engine/assembly): the
 // generated box (lateral_size, or automatic) or the state's. Reported at the key.
 void checkPeriodicWidth(const YAML::Node& box, const ScenarioConfig& config,
-                        Diagnostics& diagnostics) {
+                        const std::optional<Box>& stateBox, Diagnostics& diagnostics) {
   if (!config.box.periodic) return;
   const std::vector<geometry::Prism> templates = plateletTemplates(config.platelets);
   double largestRadius = 0;
@@ -268,10 +268,8 @@ void checkPeriodicWidth(const YAML::Node& box, const ScenarioConfig& config,
   double width =
       config.box.lateralSize > 0 ? config.box.lateralSize : automaticLateralSize(templates);
   std::string what = config.box.lateralSize > 0 ? "box.lateral_size" : "the automatic lateral size";
-  if (!config.box.initialState.empty()) {
-    const Result<Configuration> state = readStateFile(config.box.initialState);
-    if (!state) return;  // reported by readInitialState
-    width = std::min(state.value().box.size().x(), state.value().box.size().y());
+  if (stateBox) {
+    width = std::min(stateBox->size().x(), stateBox->size().y());
     what = "the box of box.initial_state";
   }
   if (width > needed) return;
@@ -285,18 +283,19 @@ void checkPeriodicWidth(const YAML::Node& box, const ScenarioConfig& config,
 
 // box.initial_state: a state file of SPEC 12 to start from, checked here so that a bad one is
 // refused with the key's file:line before anything is written. A relative path is relative to
-// the scenario file's folder; the resolved scenario keeps the absolute one.
-void readInitialState(const YAML::Node& platelets, const YAML::Node& box,
-                      const std::string& scenarioPath, ScenarioConfig& config,
-                      Diagnostics& diagnostics) {
+// the scenario file's folder; the resolved scenario keeps the absolute one. Returns the
+// state's box once the state is accepted.
+std::optional<Box> readInitialState(const YAML::Node& platelets, const YAML::Node& box,
+                                    const std::string& scenarioPath, ScenarioConfig& config,
+                                    Diagnostics& diagnostics) {
   const YAML::Node node = findKey(box, "initial_state");
-  if (!node.IsDefined() || isWord(node, kNone)) return;
+  if (!node.IsDefined() || isWord(node, kNone)) return std::nullopt;
   const std::string key = "box.initial_state";
   const std::string expected =
       "none, or a state file of a run, e.g. \"run/states/sedimentation.csv\"";
   if (!node.IsScalar() || node.Scalar().empty()) {
     diagnostics.rejectNode(node, key, "must be a file name", expected);
-    return;
+    return std::nullopt;
   }
   namespace fs = std::filesystem;
   fs::path file(node.Scalar());
@@ -307,7 +306,7 @@ void readInitialState(const YAML::Node& platelets, const YAML::Node& box,
   const Result<Configuration> state = readStateFile(file.string());
   if (!state) {
     diagnostics.add(node, key, state.error(), expected);
-    return;
+    return std::nullopt;
   }
   const std::vector<geometry::Prism> templates = plateletTemplates(config.platelets);
   const std::vector<int>& ids = state.value().templateIds;
@@ -318,7 +317,7 @@ void readInitialState(const YAML::Node& platelets, const YAML::Node& box,
                           std::to_string(ids[k]) + ", but the scenario has " +
                           std::to_string(templates.size()) + " templates",
                       expected);
-      return;
+      return std::nullopt;
     }
   }
   // A run writes templates.json beside its states/ folder: the state's templates must be the
@@ -333,7 +332,7 @@ void readInitialState(const YAML::Node& platelets, const YAML::Node& box,
                           ") than this scenario: give platelets.templates, area_um2 and "
                           "thickness (or population) as in that run",
                       expected);
-      return;
+      return std::nullopt;
     }
     break;
   }
@@ -357,7 +356,7 @@ void readInitialState(const YAML::Node& platelets, const YAML::Node& box,
                 << " nm beyond a side wall of the state's box, more than half its thickness: a "
                    "state of a periodic run? Give box.lateral: periodic for it";
         diagnostics.add(node, key, message.str(), expected);
-        return;
+        return std::nullopt;
       }
     }
   }
@@ -368,10 +367,11 @@ void readInitialState(const YAML::Node& platelets, const YAML::Node& box,
         given, "platelets.count",
         "must be the " + std::to_string(count) + " platelets of box.initial_state " + file.string(),
         "that count, or no count");
-    return;
+    return std::nullopt;
   }
   config.platelets.count = count;
   config.box.initialState = file.string();
+  return state.value().box;
 }
 
 // compression.levels given as {from, to, per_decade} [MPa].
@@ -722,7 +722,8 @@ struct TableSection {
 };
 
 using Platelets = TableSection<PlateletsConfig, plateletsKeys, &ScenarioConfig::platelets>;
-using Box = TableSection<BoxConfig, boxKeys, &ScenarioConfig::box>;
+// (Not `Box`: that is the assembly's box, engine/assembly/configuration.hpp.)
+using BoxSection = TableSection<BoxConfig, boxKeys, &ScenarioConfig::box>;
 using Integrator = TableSection<IntegratorConfig, integratorKeys, &ScenarioConfig::integrator>;
 using Rest = TableSection<RestConfig, restKeys, &ScenarioConfig::rest>;
 using Sedimentation =
@@ -745,11 +746,11 @@ const ScenarioSection kSections[] = {
     {"box",
      [](const YAML::Node& root, std::string_view name, ScenarioConfig& config,
         Diagnostics& diagnostics) {
-       Box::read(root, name, config, diagnostics);
+       BoxSection::read(root, name, config, diagnostics);
        // After box: a population's seed defaults to box.seed.
        resolvePopulation(findKey(root, "platelets"), config, diagnostics);
      },
-     Box::describe, Box::document},
+     BoxSection::describe, BoxSection::document},
     {"medium",
      [](const YAML::Node& root, std::string_view name, ScenarioConfig& config,
         Diagnostics& diagnostics) {
@@ -861,11 +862,13 @@ std::optional<ScenarioConfig> scenarioConfigFromYaml(const YAML::Node& root,
   for (const ScenarioSection& section : kSections)
     section.read(root, section.name, config, diagnostics);
   // After platelets: the state is checked against the scenario's templates and count.
+  std::optional<Box> stateBox;
   if (diagnostics.items().size() == errorsBefore) {
-    readInitialState(findKey(root, "platelets"), findKey(root, "box"), path, config, diagnostics);
+    stateBox = readInitialState(findKey(root, "platelets"), findKey(root, "box"), path, config,
+                                diagnostics);
   }
   if (diagnostics.items().size() == errorsBefore)
-    checkPeriodicWidth(findKey(root, "box"), config, diagnostics);
+    checkPeriodicWidth(findKey(root, "box"), config, stateBox, diagnostics);
 
   if (diagnostics.items().size() != errorsBefore) return std::nullopt;
   return config;
