@@ -554,6 +554,8 @@ const KeyTable<IntegratorConfig>& integratorKeys() {
                      "s in the scaled mass s k dt^2"),
       quantityKey<I>("soft_mode_floor", &I::softModeFloor, kNumber, ranges::kNonNegative,
                      "block, fire: lightest mode of a body's mass, over its mean stiffness"),
+      flagKey<I>("cluster_fall", &I::clusterFall,
+                 "move clusters that nothing carries down as rigid bodies"),
   };
   return table;
 }

@@ -31,7 +31,7 @@
 // integrator:    {mode: quasi_static | dynamic, relaxation: capped | block | fire |
 //                 density_scaling, local_damping: 0.7, time_step: auto | "5 us", skin: 20 nm,
 //                 free_step: 5 nm, near_step_fraction: 0.1, gravity: 9.81 m/s^2,
-//                 stiffness_safety: 2.0, soft_mode_floor: 0}
+//                 stiffness_safety: 2.0, soft_mode_floor: 0, cluster_fall: true}
 // rest:          {mean_force_ratio: 1e-5, max_force_ratio: 1e-3, max_step: 1e-3 nm,
 //                 check_every: 50}                      (SPEC 10, revised 2026-12-18)
 // sedimentation: {enabled: true, max_steps: 400000, record_every: 2000}
@@ -143,6 +143,9 @@ struct IntegratorConfig {
   // times heavier than it is, and with the shear springs fixed the DLVO bed relaxes better
   // without it (docs/engine.md, "Relaxation", 2026-12-18): 0 by default.
   double softModeFloor = 0.0;
+  // Quasi-static: move clusters that nothing carries (a floc in the water) down as rigid
+  // bodies, which their inertia scaling keeps from falling (engine/core/clusters.hpp).
+  bool clusterFall = true;
 };
 
 // SPEC 10's rest criteria (revised 2026-12-18), shared by sedimentation and every load

@@ -448,8 +448,6 @@ void Simulation::gatherLoads() {
   // The capped relaxation counts contacts about to form: a pair whose gap beyond d_m is below
   // two in-contact steps, a wall closer than that (docs/engine.md).
   const double reachStep = params_.integrator.nearStepFraction * dm;
-  // Walls are evaluated for a body within reach of touching in one step.
-  const double wallReach = std::max(dm, 2.0 * reachStep);
 
 #pragma omp parallel for schedule(static)
   for (long long ii = 0; ii < static_cast<long long>(n); ++ii) {
@@ -502,7 +500,7 @@ void Simulation::gatherLoads() {
       for (std::size_t v = 0; v < body.size(); ++v) world[v] = c + rot * body[v];
       const physics::BodyStep lastStep{c, motion_.lastDisplacement[i], motion_.lastRotation[i]};
       const BodyWallLoads walls =
-          evaluateBodyWalls(config_.box, world, c, tmpl.boundingRadius, wallReach, wp, lastStep,
+          evaluateBodyWalls(config_.box, world, c, tmpl.boundingRadius, wallReach(), wp, lastStep,
                             motion_.wallHistory[i], wallOut_[i]);
       force += walls.force;
       torque += walls.torque;
@@ -538,6 +536,24 @@ void Simulation::gatherLoads() {
     loads_.pairStiffness[i] = stiffness;
     loads_.wallStiffness[i] = wallStiffness;
   }
+}
+
+double Simulation::wallReach() const {
+  // Walls are evaluated for a body within reach of touching in one step.
+  const double dm = params_.interaction.mechanicalGap;
+  return std::max(dm, 2.0 * params_.integrator.nearStepFraction * dm);
+}
+
+bool Simulation::clustersCarry() const { return params_.walls && params_.integrator.gravity > 0; }
+
+void Simulation::markCarriedClusters() {
+  // A platelet is supported when its cluster rests on the floor (or a side wall with
+  // friction), not merely when a pair force acts on it: a floc in the water is falling.
+  labelClusters(pairs_, pairOut_, wallOut_, config_.templateIds, library_, wallContact_,
+                params_.interaction.mechanicalGap, wallReach(), params_.wallFriction > 0,
+                clusters_);
+  for (std::size_t i = 0; i < config_.size(); ++i)
+    loads_.supported[i] = clusters_.carried[static_cast<std::size_t>(clusters_.root[i])];
 }
 
 void Simulation::moveBodies() {
@@ -641,7 +657,19 @@ void Simulation::step(double topWallStep) {
   lap(times.pairs);
   gatherLoads();
   lap(times.loads);
+  // Serial, O(pairs): counted with the statistics.
+  if (clustersCarry()) markCarriedClusters();
+  lap(times.statistics);
   moveBodies();
+  lap(times.motion);
+  if (clustersCarry() && params_.integrator.mode == IntegratorMode::QuasiStatic &&
+      params_.integrator.clusterFall)
+    fallFloatingClusters(
+        clusters_,
+        {pairs_, pairOut_, wallOut_, config_.templateIds, library_, wallContact_,
+         report_.displacement, params_.interaction.mechanicalGap, params_.integrator.freeStep},
+        config_.positions, motion_, report_.displacement);
+  lap(times.statistics);
   if (config_.box.periodic)
     for (Vec3& x : config_.positions) config_.box.wrap(x);
   lap(times.motion);

@@ -23,6 +23,7 @@
 #include "engine/assembly/configuration.hpp"
 #include "engine/config/scenario_config.hpp"
 #include "engine/core/body_state.hpp"
+#include "engine/core/clusters.hpp"
 #include "engine/core/pair_records.hpp"
 #include "engine/core/platelet_library.hpp"
 #include "engine/core/relaxation/relaxation.hpp"
@@ -152,6 +153,13 @@ class Simulation {
   }
   void computePairs();
   void gatherLoads();
+  // With walls and gravity: "supported" is a property of a platelet's cluster, which must rest
+  // on the floor or a side wall with friction (engine/core/clusters.hpp), and the quasi-static
+  // relaxations move the clusters that nothing carries down as rigid bodies
+  // (integrator.cluster_fall).
+  bool clustersCarry() const;
+  double wallReach() const;  // walls are evaluated exactly within this gap [nm]
+  void markCarriedClusters();
   void moveBodies();
   void reduceStatistics(double topWallStep);
 
@@ -182,6 +190,7 @@ class Simulation {
   std::vector<unsigned char> movedFlag_;  // per body: in refit_ (incremental refits only)
   bool needRebuild_ = true;
 
+  Clusters clusters_;  // this step's clusters of interacting pairs (clustersCarry())
   std::vector<physics::WallContactParams> wallContact_;  // per template
   StepStats stats_;
   StageSeconds stageSeconds_;

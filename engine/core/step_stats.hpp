@@ -39,7 +39,7 @@ struct StageSeconds {
   double pairs = 0;       // narrow phase and pair law (parallel)
   double loads = 0;       // per-body loads: pairs, walls, gravity (parallel)
   double motion = 0;      // the integrator (parallel)
-  double statistics = 0;  // StepStats and the rebuild trigger
+  double statistics = 0;  // StepStats, the rebuild trigger, the clusters and their fall
   long long steps = 0, rebuilds = 0;  // steps, and steps that refitted any box
   long long refits = 0;               // boxes refitted, summed over the steps
 

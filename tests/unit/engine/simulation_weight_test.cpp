@@ -20,6 +20,7 @@
 #include "engine/core/rest_criteria.hpp"
 #include "engine/core/simulation.hpp"
 #include "geometry/templates.hpp"
+#include "support/simulation_checks.hpp"
 
 namespace claydem::engine {
 namespace {
@@ -57,13 +58,7 @@ SimulationParams params(bool colloids) {
   return p;
 }
 
-double lowestPoint(const Simulation& sim, std::size_t i) {
-  const Configuration& c = sim.configuration();
-  double low = 1e300;
-  for (const Vec3& v : sim.library()[c.templateIds[i]].prism->vertices())
-    low = std::min(low, c.pose(i).toWorld(v).z());
-  return low;
-}
+using testing_support::lowestPoint;
 
 // A platelet flat on the floor and one lying 1 nm above it with its centroid 110 nm beyond
 // the lower one's rim.
@@ -131,10 +126,16 @@ TEST(SimulationWeight, DISABLED_APlateletOverhangingARimTipsOffIt) {
 }
 
 // The same with the colloidal forces (Table 1 at 0.16 mol/L): whatever holds it, it rests.
+// The two platelets form one cluster; while the lower one's floor contact is open it falls
+// back with the upper one (engine/core/clusters.hpp), and the pair then settles 4.3 nm apart,
+// where the wedge between them pushes it sideways on the frictionless floor as one: its
+// largest step falls from 2e-3 to 1e-3 nm by step ~105,000 (before the cluster fall the lower
+// platelet lifted off the floor by 0.14 nm first, and the pair rested 3.9 nm apart after
+// ~12,000 steps; docs/engine.md, "Floating flocs").
 TEST(SimulationWeight, APlateletOverhangingARimWithColloidalForcesComesToRest) {
   const std::vector<geometry::Prism> prisms = geometry::paperTemplates();
   Simulation sim(prisms, overhanging(prisms), params(true));
-  const long long steps = relax(sim, 40000);
+  const long long steps = relax(sim, 150000);
   ASSERT_GT(steps, 0) << verdict(sim);
   EXPECT_EQ(sim.stats().unsupportedBodies, 0);
 }

@@ -1,0 +1,131 @@
+#include "engine/core/clusters.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace claydem::engine {
+namespace {
+
+// Union-find whose root is always the smallest index of its set, so that labels do not
+// depend on the order in which links are added.
+int findRoot(std::vector<int>& parent, int x) {
+  while (parent[static_cast<std::size_t>(x)] != x) {
+    int& up = parent[static_cast<std::size_t>(x)];
+    up = parent[static_cast<std::size_t>(up)];  // path halving
+    x = up;
+  }
+  return x;
+}
+
+void link(std::vector<int>& parent, int a, int b) {
+  const int ra = findRoot(parent, a);
+  const int rb = findRoot(parent, b);
+  if (ra < rb) parent[static_cast<std::size_t>(rb)] = ra;
+  if (rb < ra) parent[static_cast<std::size_t>(ra)] = rb;
+}
+
+}  // namespace
+
+void labelClusters(const std::vector<PairRecord>& pairs, const std::vector<PairResult>& results,
+                   const std::vector<PerWall<physics::WallContactForce>>& wallOut,
+                   const std::vector<int>& templateIds, const PlateletLibrary& library,
+                   const std::vector<physics::WallContactParams>& wallContact, double mechanicalGap,
+                   double wallReach, bool sideWallsCarry, Clusters& out) {
+  const std::size_t bodies = templateIds.size();
+  std::vector<int>& root = out.root;
+  root.resize(bodies);
+  for (std::size_t i = 0; i < bodies; ++i) root[i] = static_cast<int>(i);
+  for (std::size_t k = 0; k < pairs.size(); ++k)
+    if (results[k].interacting) link(root, pairs[k].body1, pairs[k].body2);
+  for (std::size_t i = 0; i < bodies; ++i) root[i] = findRoot(root, static_cast<int>(i));
+
+  // Per cluster (at its root): touching what carries, weight, lowest floor gap, softest
+  // wall contact.
+  const double inf = std::numeric_limits<double>::infinity();
+  out.carried.assign(bodies, 0);
+  std::vector<double> weight(bodies, 0.0), lowest(bodies, inf), stiffness(bodies, inf);
+  for (std::size_t i = 0; i < bodies; ++i) {
+    const std::size_t r = static_cast<std::size_t>(root[i]);
+    const PerWall<physics::WallContactForce>& walls = wallOut[i];
+    bool carries = walls[Wall::Floor].contact;
+    if (sideWallsCarry)
+      for (const Wall w : {Wall::XMin, Wall::XMax, Wall::YMin, Wall::YMax})
+        carries = carries || walls[w].contact;
+    if (carries) out.carried[r] = 1;
+    const int t = templateIds[i];
+    weight[r] += library[t].weight;
+    lowest[r] = std::min(lowest[r], walls[Wall::Floor].gap);
+    stiffness[r] = std::min(stiffness[r], wallContact[static_cast<std::size_t>(t)].normalStiffness);
+  }
+  for (std::size_t r = 0; r < bodies; ++r)
+    if (root[r] == static_cast<int>(r) && lowest[r] <= wallReach &&
+        lowest[r] < mechanicalGap + weight[r] / stiffness[r])
+      out.carried[r] = 1;
+  out.floating = 0;
+  out.floatingBodies = 0;
+  for (std::size_t i = 0; i < bodies; ++i) {
+    if (out.carried[static_cast<std::size_t>(root[i])]) continue;
+    ++out.floatingBodies;
+    if (root[i] == static_cast<int>(i)) ++out.floating;
+  }
+}
+
+double fallFloatingClusters(const Clusters& clusters, const ClusterFallInput& in,
+                            std::vector<Vec3>& positions, BodyMotion& motion,
+                            std::vector<double>& stepLength) {
+  if (clusters.floating == 0) return 0.0;
+  const std::size_t n = positions.size();
+  const double inf = std::numeric_limits<double>::infinity();
+  // Per cluster (at its root): clearance to anything outside it after the step just taken,
+  // weight, the softest contact it could land on, and the longest step its platelets took.
+  std::vector<double> clearance(n, inf), weight(n, 0.0), stiffness(n, inf), stepped(n, 0.0);
+  const auto floating = [&](std::size_t body) {
+    return !clusters.carried[static_cast<std::size_t>(clusters.root[body])];
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!floating(i)) continue;
+    const std::size_t r = static_cast<std::size_t>(clusters.root[i]);
+    const int t = in.templateIds[i];
+    weight[r] += in.library[t].weight;
+    stiffness[r] =
+        std::min(stiffness[r], in.wallContact[static_cast<std::size_t>(t)].normalStiffness);
+    stepped[r] = std::max(stepped[r], in.stepLength[i]);
+    clearance[r] = std::min(clearance[r], in.wallOut[i][Wall::Floor].gap - in.stepLength[i]);
+  }
+  for (std::size_t k = 0; k < in.pairs.size(); ++k) {
+    const std::size_t a = static_cast<std::size_t>(in.pairs[k].body1);
+    const std::size_t b = static_cast<std::size_t>(in.pairs[k].body2);
+    const std::size_t ra = static_cast<std::size_t>(clusters.root[a]);
+    const std::size_t rb = static_cast<std::size_t>(clusters.root[b]);
+    if (ra == rb) continue;
+    const double gap = in.results[k].distanceBound - in.stepLength[a] - in.stepLength[b];
+    if (!clusters.carried[ra]) clearance[ra] = std::min(clearance[ra], gap);
+    if (!clusters.carried[rb]) clearance[rb] = std::min(clearance[rb], gap);
+    // A contact with a platelet of another cluster is as stiff as the pair's contact.
+    const double kn = in.library.pairContact(in.templateIds[a], in.templateIds[b]).normalStiffness;
+    if (!clusters.carried[ra]) stiffness[ra] = std::min(stiffness[ra], kn);
+    if (!clusters.carried[rb]) stiffness[rb] = std::min(stiffness[rb], kn);
+  }
+  // The fall of each floating cluster: half its clearance beyond d_m, plus the overlap that
+  // carries its weight, within what the free step leaves after the step just taken.
+  std::vector<double> fall(n, 0.0);
+  double largest = 0;
+  for (std::size_t r = 0; r < n; ++r) {
+    if (clusters.root[r] != static_cast<int>(r) || clusters.carried[r]) continue;
+    const double room =
+        0.5 * std::max(clearance[r] - in.mechanicalGap, 0.0) + weight[r] / stiffness[r];
+    fall[r] = std::clamp(std::min(room, in.freeStep - stepped[r]), 0.0, in.freeStep);
+    largest = std::max(largest, fall[r]);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const double dz = fall[static_cast<std::size_t>(clusters.root[i])];
+    if (!(dz > 0)) continue;
+    positions[i].z() -= dz;
+    motion.lastDisplacement[i].z() -= dz;
+    motion.travel[i] += dz;
+    stepLength[i] += dz;
+  }
+  return largest;
+}
+
+}  // namespace claydem::engine

@@ -1,0 +1,207 @@
+// Clusters of interacting platelets, and the fall of those that nothing carries
+// (engine/core/clusters.hpp): a floc bonded in the water used to hang there, counted as at
+// rest because a pair force acted on each of its platelets.
+#include "engine/core/clusters.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/core/rest_criteria.hpp"
+#include "engine/core/simulation.hpp"
+#include "geometry/templates.hpp"
+#include "support/simulation_checks.hpp"
+
+namespace claydem::engine {
+namespace {
+
+PairRecord record(int a, int b) {
+  PairRecord r;
+  r.body1 = a;
+  r.body2 = b;
+  return r;
+}
+
+PairResult result(bool interacting) {
+  PairResult r;
+  r.evaluated = interacting;
+  r.interacting = interacting;
+  return r;
+}
+
+constexpr double kKn = 6e5;  // contact stiffness [pN/nm], 600 N/m
+
+// Bodies 0-1 and 2-3-4 (octagons) linked by interacting pairs (1-2 is a candidate without
+// force); body 4 on the floor, body 0 against a side wall, the others far from any wall.
+struct Chain {
+  std::vector<PairRecord> pairs = {record(0, 1), record(1, 2), record(2, 3), record(3, 4)};
+  std::vector<PairResult> results = {result(true), result(false), result(true), result(true)};
+  std::vector<PerWall<physics::WallContactForce>> walls{5};
+  std::vector<int> templateIds = std::vector<int>(5, 0);
+  PlateletLibrary library{geometry::paperTemplates(), 1650e-6, 1650e-6, 9.81e-9,
+                          physics::ContactRadius::EqualVolumeSphere};
+  std::vector<physics::WallContactParams> wallContact =
+      std::vector<physics::WallContactParams>(9, physics::WallContactParams{kKn, kKn / 2, 0, 0.9});
+  Chain() {
+    for (auto& w : walls) w[Wall::Floor].gap = 1000.0;
+    walls[4][Wall::Floor].contact = true;
+    walls[4][Wall::Floor].gap = 0.8;
+    walls[0][Wall::XMin].contact = true;
+  }
+  Clusters label(bool sideWallsCarry) const {
+    Clusters out;
+    labelClusters(pairs, results, walls, templateIds, library, wallContact, 0.9, 1.8,
+                  sideWallsCarry, out);
+    return out;
+  }
+};
+
+TEST(Clusters, LabelsAreTheSmallestIndexAndTheFloorCarries) {
+  Chain c;
+  const Clusters out = c.label(false);
+  EXPECT_EQ(out.root, (std::vector<int>{0, 0, 2, 2, 2}));
+  EXPECT_FALSE(out.carried[0]) << "a frictionless side wall pushes only sideways";
+  EXPECT_TRUE(out.carried[2]);
+  EXPECT_EQ(out.floating, 1);
+  EXPECT_EQ(out.floatingBodies, 2);
+  // The same links listed in another order give the same labels.
+  std::reverse(c.pairs.begin(), c.pairs.end());
+  std::reverse(c.results.begin(), c.results.end());
+  EXPECT_EQ(c.label(false).root, out.root);
+}
+
+TEST(Clusters, ASideWallCarriesOnlyWithFrictionAndTheTopWallNever) {
+  Chain c;
+  EXPECT_TRUE(c.label(true).carried[0]);
+  EXPECT_EQ(c.label(true).floating, 0);
+  c.walls[0][Wall::XMin].contact = false;
+  c.walls[0][Wall::Top].contact = true;
+  EXPECT_FALSE(c.label(true).carried[0]);
+  EXPECT_EQ(c.label(true).floatingBodies, 2);
+}
+
+// Within the overlap at which a floor contact would carry the cluster's weight, W / K_n, a
+// cluster counts as on the floor; beyond it, it is falling.
+TEST(Clusters, WithinItsWeightsOverlapOfTheFloorAClusterIsCarried) {
+  Chain c;
+  const double landing = 3.0 * c.library[0].weight / kKn;  // bodies 2-4 [nm]
+  c.walls[4][Wall::Floor].contact = false;
+  c.walls[4][Wall::Floor].gap = 0.9 + 0.5 * landing;
+  EXPECT_TRUE(c.label(false).carried[2]);
+  c.walls[4][Wall::Floor].gap = 0.9 + 2.0 * landing;
+  EXPECT_FALSE(c.label(false).carried[2]);
+  EXPECT_EQ(c.label(false).floatingBodies, 5);
+}
+
+constexpr int kOctagon = 0;  // the regular octagon, 0.64 um^2, 40 nm thick
+constexpr double kDm = 0.9;  // d_m [nm]
+constexpr double kThickness = 40.0;
+constexpr double kBondGap = 4.474;  // [nm]
+
+// Two flat octagons bonded face to face (offset by 150 nm) in the secondary minimum of their
+// double-layer repulsion and van der Waals attraction, 4.47 nm apart at 0.16 mol/L, the lower
+// one's bottom face `height` above the floor; optionally a third lying on the floor under them.
+Configuration floc(double height, bool withBase) {
+  Configuration c;
+  const auto add = [&c](double x, double bottom) {
+    c.templateIds.push_back(kOctagon);
+    c.positions.push_back(Vec3(x, 2000.0, bottom + 0.5 * kThickness));
+    c.orientations.push_back(Quat::Identity());
+  };
+  if (withBase) add(2000.0, kDm);
+  add(2000.0, height);
+  add(2150.0, height + kThickness + kBondGap);
+  c.box.lower = Vec3::Zero();
+  c.box.upper = Vec3(4000.0, 4000.0, 4000.0);
+  return c;
+}
+
+SimulationParams colloids(bool fall) {
+  SimulationParams p;                   // Table 1 at 0.16 mol/L
+  p.interaction.normalStiffness = 6e5;  // 600 N/m, as the scenarios
+  p.integrator.clusterFall = fall;
+  return p;
+}
+
+using testing_support::lowestPoint;
+
+double deepestPairOverlap(const Simulation& sim) {
+  double deepest = 0;
+  for (const PairResult& r : sim.pairResults()) deepest = std::max(deepest, r.overlap);
+  return deepest;
+}
+
+// Steps until SPEC 10's criteria hold at a check (every 50 steps), or the budget ends.
+long long relax(Simulation& sim, long long budget) {
+  for (long long s = 1; s <= budget; ++s) {
+    sim.step();
+    if (s % 50 == 0 && checkRest(RestCriteria{}, sim.stats()).atRest) return s;
+  }
+  return -1;
+}
+
+// The control: without the fall the floc's inertia, scaled by its bond, keeps it in the water
+// (it moves ~1e-9 nm per step), and the criteria now say it is not supported.
+TEST(ClusterFall, WithoutItAFlocHangsInTheWaterAndIsNotSupported) {
+  const std::vector<geometry::Prism> prisms = geometry::paperTemplates();
+  Simulation sim(prisms, floc(1500.0, false), colloids(false));
+  const auto middle = [&sim] {
+    return 0.5 * (sim.configuration().positions[0] + sim.configuration().positions[1]).z();
+  };
+  const double start = middle();
+  for (int s = 0; s < 2000; ++s) sim.step();
+  // Its two platelets settle into their minimum (~0.1 nm), the floc as a whole sinks by
+  // ~2e-3 nm: 1.5 um would take ~1e9 steps.
+  EXPECT_NEAR(middle(), start, 0.01);
+  EXPECT_EQ(sim.stats().unsupportedBodies, 2);
+  const RestVerdict v = checkRest(RestCriteria{}, sim.stats());
+  EXPECT_FALSE(v.atRest);
+  EXPECT_NE(v.failed.find("2 unsupported"), std::string::npos) << v.failed;
+}
+
+// With it the floc falls as one, lands on the floor without being driven into it, keeps its
+// bond, and rests.
+TEST(ClusterFall, AFlocInTheWaterLandsOnTheFloorAndRests) {
+  const std::vector<geometry::Prism> prisms = geometry::paperTemplates();
+  Simulation sim(prisms, floc(1500.0, false), colloids(true));
+  const double bond = (sim.configuration().positions[1] - sim.configuration().positions[0]).z();
+  double closest = 1e300;
+  long long steps = -1;
+  for (long long s = 1; s <= 20000 && steps < 0; ++s) {
+    sim.step();
+    closest = std::min(closest, lowestPoint(sim, 0));
+    if (s == 100) EXPECT_EQ(sim.stats().unsupportedBodies, 2) << "falling";
+    if (s % 50 == 0 && checkRest(RestCriteria{}, sim.stats()).atRest) steps = s;
+  }
+  ASSERT_GT(steps, 0) << checkRest(RestCriteria{}, sim.stats()).failed;
+  EXPECT_TRUE(sim.wallContacts()[0][Wall::Floor].contact);
+  EXPECT_EQ(sim.stats().unsupportedBodies, 0);
+  EXPECT_NEAR(lowestPoint(sim, 0), kDm, 1e-6) << "on the floor, pressed by its weight only";
+  EXPECT_GT(closest, kDm - 1e-6) << "never driven into the floor";
+  const double bondAfter =
+      (sim.configuration().positions[1] - sim.configuration().positions[0]).z();
+  EXPECT_NEAR(bondAfter, bond, 0.2) << "the floc fell as one";
+}
+
+// A floc falling onto a platelet that lies on the floor lands on it: the pair contact it
+// makes is no deeper than its weight presses.
+TEST(ClusterFall, AFlocLandsOnAPlateletOnTheFloor) {
+  const std::vector<geometry::Prism> prisms = geometry::paperTemplates();
+  Simulation sim(prisms, floc(kDm + kThickness + 300.0, true), colloids(true));
+  double deepest = 0;
+  long long steps = -1;
+  for (long long s = 1; s <= 20000 && steps < 0; ++s) {
+    sim.step();
+    deepest = std::max(deepest, deepestPairOverlap(sim));
+    if (s % 50 == 0 && checkRest(RestCriteria{}, sim.stats()).atRest) steps = s;
+  }
+  ASSERT_GT(steps, 0) << checkRest(RestCriteria{}, sim.stats()).failed;
+  EXPECT_EQ(sim.stats().unsupportedBodies, 0);
+  EXPECT_LT(lowestPoint(sim, 1), kDm + kThickness + 10.0) << "it came down to the base";
+  EXPECT_GT(lowestPoint(sim, 1), kDm + kThickness) << "on top of it, not through it";
+  EXPECT_LT(deepest, 0.1) << "nm: no hammer blow";
+}
+
+}  // namespace
+}  // namespace claydem::engine
