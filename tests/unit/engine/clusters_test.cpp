@@ -4,10 +4,12 @@
 #include "engine/core/clusters.hpp"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
 
+#include "engine/checkpoint/byte_stream.hpp"
 #include "engine/core/rest_criteria.hpp"
 #include "engine/core/simulation.hpp"
 #include "geometry/templates.hpp"
@@ -201,6 +203,56 @@ TEST(ClusterFall, AFlocLandsOnAPlateletOnTheFloor) {
   EXPECT_LT(lowestPoint(sim, 1), kDm + kThickness + 10.0) << "it came down to the base";
   EXPECT_GT(lowestPoint(sim, 1), kDm + kThickness) << "on top of it, not through it";
   EXPECT_LT(deepest, 0.1) << "nm: no hammer blow";
+}
+
+std::string savedState(const Simulation& sim) {
+  checkpoint::ByteWriter out;
+  sim.saveState(out);
+  return out.take();
+}
+
+// Three flocs falling side by side in a periodic cell, one across its side, onto a platelet on
+// the floor: bit for bit the same on 1 and 2 threads and after a checkpoint restore in mid-fall.
+TEST(ClusterFall, FallingFlocsAreBitwiseTheSameOnAnyThreadCountAndAfterARestore) {
+  const std::vector<geometry::Prism> prisms = geometry::paperTemplates();
+  Configuration start;
+  const auto add = [&start](double x, double y, double bottom) {
+    start.templateIds.push_back(kOctagon);
+    start.positions.push_back(Vec3(x, y, bottom + 0.5 * kThickness));
+    start.orientations.push_back(Quat::Identity());
+  };
+  add(1500.0, 1500.0, kDm);
+  for (const double x : {300.0, 1500.0, 2700.0}) {  // the first and the last straddle x = 0
+    add(x, 1500.0, 200.0 + x / 10.0);
+    add(x + 150.0, 1500.0, 200.0 + x / 10.0 + kThickness + kBondGap);
+  }
+  start.box.lower = Vec3::Zero();
+  start.box.upper = Vec3(3000.0, 3000.0, 3000.0);
+  start.box.periodic = true;
+  SimulationParams params = colloids(true);
+  params.periodic = true;
+  constexpr int kSteps = 400, kSaveAt = 150;
+  omp_set_num_threads(2);
+  Simulation sim(prisms, start, params);
+  std::string saved;
+  int falling = 0;
+  for (int s = 0; s < kSteps; ++s) {
+    if (s == kSaveAt) saved = savedState(sim);
+    sim.step();
+    if (s == kSaveAt) falling = sim.stats().unsupportedBodies;
+  }
+  EXPECT_GT(falling, 0) << "not vacuous: flocs were falling at the checkpoint";
+  EXPECT_LT(lowestPoint(sim, 1), 200.0 + 30.0 - 100.0) << "and they came down";
+  omp_set_num_threads(1);
+  Simulation serial(prisms, start, params);
+  for (int s = 0; s < kSteps; ++s) serial.step();
+  EXPECT_TRUE(savedState(serial) == savedState(sim)) << "1 and 2 threads differ";
+  Simulation restored(prisms, Configuration{}, params);
+  checkpoint::ByteReader in(saved, "checkpoint");
+  restored.restoreState(in);
+  in.expectEnd();
+  for (int s = kSaveAt; s < kSteps; ++s) restored.step();
+  EXPECT_TRUE(savedState(restored) == savedState(sim)) << "the restored run diverged";
 }
 
 }  // namespace
