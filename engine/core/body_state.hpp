@@ -39,7 +39,7 @@ struct BodyMotion {
 struct BodyLoads {
   std::vector<Vec3> force, torque;       // on the body; torque about its centroid [pN], [pN nm]
   std::vector<double> scale;             // S_i: sum of the magnitudes of every part [pN]
-  std::vector<unsigned char> supported;  // a pair force or a wall carries it (SPEC 10)
+  std::vector<unsigned char> supported;  // its cluster is carried (SPEC 10; core/clusters.hpp)
   std::vector<unsigned char> inContact;  // a mechanical contact with a pair or a wall
   std::vector<double> clearance;         // lower bound on d_n to the nearest other body [nm]
   std::vector<double> farClearance;      // the same over the pairs not evaluated this step [nm]

@@ -7,7 +7,8 @@
 //   - max ratio   max_i max(|F_i|, |M_i| / R_b) / mean_i S_i          < max_force_ratio
 //     (PFC's ratio: the worst body against the *average* force scale, so that a platelet
 //     held by little more than its weight, 1e-9 of a bond, cannot block rest);
-//   - nothing falls: every platelet is supported (a pair force or a wall acts on it), and
+//   - nothing falls: every platelet is supported (its cluster of interacting pairs rests on
+//     the floor or a side wall with friction: engine/core/clusters.hpp), and
 //     no point of any platelet moved more than max_step in the last step;
 //   - under load also |<p_top> - target| / target < stress_tolerance, <p_top> the top wall's
 //     stress averaged over the check window (not the last step).

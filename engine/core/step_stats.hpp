@@ -19,7 +19,7 @@ struct StepStats {
   int maxBodyRatioBody = -1;
   double maxDisplacement = 0;  // largest point displacement of a body this step [nm]
   int maxDisplacementBody = -1;
-  int unsupportedBodies = 0;  // bodies on which no pair force and no wall acts
+  int unsupportedBodies = 0;  // platelets whose cluster nothing carries (engine/core/clusters.hpp)
   double kineticEnergy = 0;   // with the true masses [zJ]
   double inertiaRatio = 1;    // mean scaled / true translational mass (quasi-static)
   double maxInertiaRatio = 1;

@@ -32,7 +32,7 @@ struct Record {
   double meanForceRatio = 0, maxForceRatio = 0;
   double maxBodyRatio = 0;     // diagnostic: the largest per-body |F| / S
   double maxDisplacement = 0;  // largest point displacement in the last step [nm]
-  int unsupported = 0;         // platelets on which no pair force and no wall acts
+  int unsupported = 0;         // platelets whose cluster nothing carries
   double pTopWindow = 0;       // <p_top> over the last check window [MPa] (compression)
   long long stageSteps = 0;    // steps the stage or level used
   std::string restFailed;      // the criteria not met (empty when converged)
