@@ -43,7 +43,11 @@ void labelClusters(const std::vector<PairRecord>& pairs, const std::vector<PairR
   // wall contact.
   const double inf = std::numeric_limits<double>::infinity();
   out.carried.assign(bodies, 0);
-  std::vector<double> weight(bodies, 0.0), lowest(bodies, inf), stiffness(bodies, inf);
+  out.weight.assign(bodies, 0.0);
+  out.wallStiffness.assign(bodies, inf);
+  std::vector<double>& weight = out.weight;
+  std::vector<double>& stiffness = out.wallStiffness;
+  std::vector<double> lowest(bodies, inf);
   for (std::size_t i = 0; i < bodies; ++i) {
     const std::size_t r = static_cast<std::size_t>(root[i]);
     const PerWall<physics::WallContactForce>& walls = wallOut[i];
@@ -70,25 +74,19 @@ void labelClusters(const std::vector<PairRecord>& pairs, const std::vector<PairR
   }
 }
 
-double fallFloatingClusters(const Clusters& clusters, const ClusterFallInput& in,
-                            std::vector<Vec3>& positions, BodyMotion& motion,
-                            std::vector<double>& stepLength) {
-  if (clusters.floating == 0) return 0.0;
+void fallFloatingClusters(const Clusters& clusters, const ClusterFallInput& in,
+                          std::vector<Vec3>& positions, BodyMotion& motion,
+                          std::vector<double>& stepLength) {
+  if (clusters.floating == 0) return;
   const std::size_t n = positions.size();
   const double inf = std::numeric_limits<double>::infinity();
   // Per cluster (at its root): clearance to anything outside it after the step just taken,
-  // weight, the softest contact it could land on, and the longest step its platelets took.
-  std::vector<double> clearance(n, inf), weight(n, 0.0), stiffness(n, inf), stepped(n, 0.0);
-  const auto floating = [&](std::size_t body) {
-    return !clusters.carried[static_cast<std::size_t>(clusters.root[body])];
-  };
+  // the softest contact it could land on, and the longest step its platelets took.
+  std::vector<double> clearance(n, inf), stepped(n, 0.0);
+  std::vector<double> stiffness = clusters.wallStiffness;
   for (std::size_t i = 0; i < n; ++i) {
-    if (!floating(i)) continue;
     const std::size_t r = static_cast<std::size_t>(clusters.root[i]);
-    const int t = in.templateIds[i];
-    weight[r] += in.library[t].weight;
-    stiffness[r] =
-        std::min(stiffness[r], in.wallContact[static_cast<std::size_t>(t)].normalStiffness);
+    if (clusters.carried[r]) continue;
     stepped[r] = std::max(stepped[r], in.stepLength[i]);
     clearance[r] = std::min(clearance[r], in.wallOut[i][Wall::Floor].gap - in.stepLength[i]);
   }
@@ -109,13 +107,11 @@ double fallFloatingClusters(const Clusters& clusters, const ClusterFallInput& in
   // The fall of each floating cluster: half its clearance beyond d_m, plus the overlap that
   // carries its weight, within what the free step leaves after the step just taken.
   std::vector<double> fall(n, 0.0);
-  double largest = 0;
   for (std::size_t r = 0; r < n; ++r) {
     if (clusters.root[r] != static_cast<int>(r) || clusters.carried[r]) continue;
     const double room =
-        0.5 * std::max(clearance[r] - in.mechanicalGap, 0.0) + weight[r] / stiffness[r];
+        0.5 * std::max(clearance[r] - in.mechanicalGap, 0.0) + clusters.weight[r] / stiffness[r];
     fall[r] = std::clamp(std::min(room, in.freeStep - stepped[r]), 0.0, in.freeStep);
-    largest = std::max(largest, fall[r]);
   }
   for (std::size_t i = 0; i < n; ++i) {
     const double dz = fall[static_cast<std::size_t>(clusters.root[i])];
@@ -125,7 +121,6 @@ double fallFloatingClusters(const Clusters& clusters, const ClusterFallInput& in
     motion.travel[i] += dz;
     stepLength[i] += dz;
   }
-  return largest;
 }
 
 }  // namespace claydem::engine

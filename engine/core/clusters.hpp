@@ -35,6 +35,9 @@ struct Clusters {
   // Per body, valid at roots: the cluster is carried (touches the floor, or a side wall with
   // friction).
   std::vector<unsigned char> carried;
+  // Per body, valid at roots: the cluster's weight [pN] and the softest wall contact of its
+  // platelets, K_n [pN/nm].
+  std::vector<double> weight, wallStiffness;
   int floating = 0;        // clusters that nothing carries
   int floatingBodies = 0;  // the platelets in them
 };
@@ -58,8 +61,7 @@ struct ClusterFallInput {
   const std::vector<PairResult>& results;  // distanceBound: d_n (or a lower bound) before the step
   const std::vector<PerWall<physics::WallContactForce>>& wallOut;  // the floor's gap before it
   const std::vector<int>& templateIds;
-  const PlateletLibrary& library;                              // weights [pN]
-  const std::vector<physics::WallContactParams>& wallContact;  // per template: K_n [pN/nm]
+  const PlateletLibrary& library;         // the pairs' contact stiffness K_n [pN/nm]
   const std::vector<double>& stepLength;  // per body: the largest point displacement of the
                                           // step just taken [nm]
   double mechanicalGap;                   // d_m [nm]
@@ -72,9 +74,9 @@ struct ClusterFallInput {
 // gaps to the floor, each less what the step just taken moved its two ends) and W / K_n the
 // overlap at which a contact carries the cluster's weight W. The positions, the last
 // displacements (so that the contact springs see the move), the travel counters and the
-// step lengths get the fall. Returns the largest fall [nm].
-double fallFloatingClusters(const Clusters& clusters, const ClusterFallInput& in,
-                            std::vector<Vec3>& positions, BodyMotion& motion,
-                            std::vector<double>& stepLength);
+// step lengths get the fall.
+void fallFloatingClusters(const Clusters& clusters, const ClusterFallInput& in,
+                          std::vector<Vec3>& positions, BodyMotion& motion,
+                          std::vector<double>& stepLength);
 
 }  // namespace claydem::engine

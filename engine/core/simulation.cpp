@@ -666,8 +666,8 @@ void Simulation::step(double topWallStep) {
       params_.integrator.clusterFall)
     fallFloatingClusters(
         clusters_,
-        {pairs_, pairOut_, wallOut_, config_.templateIds, library_, wallContact_,
-         report_.displacement, params_.interaction.mechanicalGap, params_.integrator.freeStep},
+        {pairs_, pairOut_, wallOut_, config_.templateIds, library_, report_.displacement,
+         params_.interaction.mechanicalGap, params_.integrator.freeStep},
         config_.positions, motion_, report_.displacement);
   lap(times.statistics);
   if (config_.box.periodic)

@@ -134,15 +134,6 @@ double deepestPairOverlap(const Simulation& sim) {
   return deepest;
 }
 
-// Steps until SPEC 10's criteria hold at a check (every 50 steps), or the budget ends.
-long long relax(Simulation& sim, long long budget) {
-  for (long long s = 1; s <= budget; ++s) {
-    sim.step();
-    if (s % 50 == 0 && checkRest(RestCriteria{}, sim.stats()).atRest) return s;
-  }
-  return -1;
-}
-
 // The control: without the fall the floc's inertia, scaled by its bond, keeps it in the water
 // (it moves ~1e-9 nm per step), and the criteria now say it is not supported.
 TEST(ClusterFall, WithoutItAFlocHangsInTheWaterAndIsNotSupported) {
@@ -173,7 +164,9 @@ TEST(ClusterFall, AFlocInTheWaterLandsOnTheFloorAndRests) {
   for (long long s = 1; s <= 20000 && steps < 0; ++s) {
     sim.step();
     closest = std::min(closest, lowestPoint(sim, 0));
-    if (s == 100) EXPECT_EQ(sim.stats().unsupportedBodies, 2) << "falling";
+    if (s == 100) {
+      EXPECT_EQ(sim.stats().unsupportedBodies, 2) << "falling";
+    }
     if (s % 50 == 0 && checkRest(RestCriteria{}, sim.stats()).atRest) steps = s;
   }
   ASSERT_GT(steps, 0) << checkRest(RestCriteria{}, sim.stats()).failed;
