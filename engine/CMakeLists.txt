@@ -15,6 +15,7 @@ add_library(claydem_engine
   core/platelet_library.cpp
   core/body_state.cpp
   core/walls.cpp
+  core/wall_contacts.cpp
   core/clusters.cpp
   core/rest_criteria.cpp
   core/simulation.cpp

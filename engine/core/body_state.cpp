@@ -14,7 +14,6 @@ void BodyMotion::resize(std::size_t n, bool withBlockMass) {
   scaledMass.assign(n, Vec3::Zero());
   scaledInertia.assign(n, 0.0);
   blockMass.assign(withBlockMass ? n : 0, Mat6::Zero());
-  wallHistory.assign(n, {});
 }
 
 void BodyLoads::resize(std::size_t n) {

@@ -31,7 +31,6 @@ struct BodyMotion {
   // The block relaxations: the last step's 6x6 mass (translation, rotation) [ag, ag nm^2];
   // empty for the others (288 bytes a body).
   std::vector<Mat6> blockMass;
-  std::vector<PerWall<physics::WallContactHistory>> wallHistory;
 
   void resize(std::size_t n, bool withBlockMass);
 };

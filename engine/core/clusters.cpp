@@ -27,8 +27,8 @@ void link(std::vector<int>& parent, int a, int b) {
 }  // namespace
 
 void labelClusters(const std::vector<PairRecord>& pairs, const std::vector<PairResult>& results,
-                   const std::vector<PerWall<physics::WallContactForce>>& wallOut,
-                   const std::vector<int>& templateIds, const PlateletLibrary& library,
+                   const WallContacts& wallOut, const std::vector<int>& templateIds,
+                   const PlateletLibrary& library,
                    const std::vector<physics::WallContactParams>& wallContact, double mechanicalGap,
                    double wallReach, bool sideWallsCarry, Clusters& out) {
   const std::size_t bodies = templateIds.size();
@@ -50,15 +50,14 @@ void labelClusters(const std::vector<PairRecord>& pairs, const std::vector<PairR
   std::vector<double> lowest(bodies, inf);
   for (std::size_t i = 0; i < bodies; ++i) {
     const std::size_t r = static_cast<std::size_t>(root[i]);
-    const PerWall<physics::WallContactForce>& walls = wallOut[i];
-    bool carries = walls[Wall::Floor].contact;
+    bool carries = wallOut.contact(i, Wall::Floor);
     if (sideWallsCarry)
       for (const Wall w : {Wall::XMin, Wall::XMax, Wall::YMin, Wall::YMax})
-        carries = carries || walls[w].contact;
+        carries = carries || wallOut.contact(i, w);
     if (carries) out.carried[r] = 1;
     const int t = templateIds[i];
     weight[r] += library[t].weight;
-    lowest[r] = std::min(lowest[r], walls[Wall::Floor].gap);
+    lowest[r] = std::min(lowest[r], wallOut.gap(i, Wall::Floor));
     stiffness[r] = std::min(stiffness[r], wallContact[static_cast<std::size_t>(t)].normalStiffness);
   }
   for (std::size_t r = 0; r < bodies; ++r)
@@ -88,7 +87,7 @@ void fallFloatingClusters(const Clusters& clusters, const ClusterFallInput& in,
     const std::size_t r = static_cast<std::size_t>(clusters.root[i]);
     if (clusters.carried[r]) continue;
     stepped[r] = std::max(stepped[r], in.stepLength[i]);
-    clearance[r] = std::min(clearance[r], in.wallOut[i][Wall::Floor].gap - in.stepLength[i]);
+    clearance[r] = std::min(clearance[r], in.wallOut.gap(i, Wall::Floor) - in.stepLength[i]);
   }
   for (std::size_t k = 0; k < in.pairs.size(); ++k) {
     const std::size_t a = static_cast<std::size_t>(in.pairs[k].body1);

@@ -23,6 +23,7 @@
 #include "engine/core/body_state.hpp"
 #include "engine/core/pair_records.hpp"
 #include "engine/core/platelet_library.hpp"
+#include "engine/core/wall_contacts.hpp"
 #include "engine/core/walls.hpp"
 #include "physics/laws/wall_contact.hpp"
 
@@ -50,8 +51,8 @@ struct Clusters {
 // at that scale from one step to the next. wallReach: the gap within which wallOut holds the
 // exact gap (beyond it a lower bound, evaluateBodyWalls). O(pairs + bodies), serial.
 void labelClusters(const std::vector<PairRecord>& pairs, const std::vector<PairResult>& results,
-                   const std::vector<PerWall<physics::WallContactForce>>& wallOut,
-                   const std::vector<int>& templateIds, const PlateletLibrary& library,
+                   const WallContacts& wallOut, const std::vector<int>& templateIds,
+                   const PlateletLibrary& library,
                    const std::vector<physics::WallContactParams>& wallContact, double mechanicalGap,
                    double wallReach, bool sideWallsCarry, Clusters& out);
 
@@ -59,7 +60,7 @@ void labelClusters(const std::vector<PairRecord>& pairs, const std::vector<PairR
 struct ClusterFallInput {
   const std::vector<PairRecord>& pairs;
   const std::vector<PairResult>& results;  // distanceBound: d_n (or a lower bound) before the step
-  const std::vector<PerWall<physics::WallContactForce>>& wallOut;  // the floor's gap before it
+  const WallContacts& wallOut;             // the floor's gap before it
   const std::vector<int>& templateIds;
   const PlateletLibrary& library;         // the pairs' contact stiffness K_n [pN/nm]
   const std::vector<double>& stepLength;  // per body: the largest point displacement of the

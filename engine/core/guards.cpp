@@ -86,7 +86,9 @@ std::optional<GuardViolation> findNonFinite(const Simulation& sim) {
     const auto& walls = sim.wallContacts();
     for (std::size_t i = 0; i < n; ++i) {
       for (int w = 0; w < 6; ++w) {
-        const physics::WallContactForce& f = walls[i].values[static_cast<std::size_t>(w)];
+        const physics::WallContactForce* near = walls.find(i, static_cast<Wall>(w));
+        if (near == nullptr) continue;  // beyond reach: not evaluated
+        const physics::WallContactForce& f = *near;
         const bool forceBad = !f.force.allFinite();
         if (!forceBad && f.point.allFinite()) continue;
         MessageBuilder m(GuardKind::NonFinite, step);
@@ -156,7 +158,9 @@ std::optional<GuardViolation> findDeepOverlap(const Simulation& sim, const Guard
     const double t = thickness(i);
     const double limit = params.maxOverlapFraction * t;
     for (int w = 0; w < 6; ++w) {
-      const physics::WallContactForce& f = walls[i].values[static_cast<std::size_t>(w)];
+      const physics::WallContactForce* near = walls.find(i, static_cast<Wall>(w));
+      if (near == nullptr) continue;  // beyond reach: no contact
+      const physics::WallContactForce& f = *near;
       if (!f.contact || !(f.overlap > limit)) continue;
       MessageBuilder m(GuardKind::DeepOverlap, step);
       m.out << "platelet " << i << " and wall " << wallName(w) << ": overlap " << f.overlap

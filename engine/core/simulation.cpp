@@ -55,7 +55,7 @@ Simulation::Simulation(std::vector<geometry::Prism> templates, Configuration ini
     motion_.scaledMass[i] = Vec3::Constant(library_[config_.templateIds[i]].mass);
     motion_.scaledInertia[i] = library_[config_.templateIds[i]].maxInertia;
   }
-  wallOut_.assign(n, {});
+  walls_.reset(n);
 
   for (int t = 0; t < library_.size(); ++t) {
     const physics::ContactParams c =
@@ -448,6 +448,8 @@ void Simulation::gatherLoads() {
   // The capped relaxation counts contacts about to form: a pair whose gap beyond d_m is below
   // two in-contact steps, a wall closer than that (docs/engine.md).
   const double reachStep = params_.integrator.nearStepFraction * dm;
+  if (params_.walls)
+    walls_.plan(config_.box, config_.positions, config_.templateIds, library_, wallReach());
 
 #pragma omp parallel for schedule(static)
   for (long long ii = 0; ii < static_cast<long long>(n); ++ii) {
@@ -492,24 +494,25 @@ void Simulation::gatherLoads() {
     // Walls: mechanical contact from the penetrating vertices (SPEC 9).
     Vec3 wallStiffness = Vec3::Zero();
     if (params_.walls) {
-      thread_local std::vector<Vec3> world;
       const physics::WallContactParams& wp = wallContact_[static_cast<std::size_t>(templateId)];
-      const Mat3 rot = config_.orientations[i].toRotationMatrix();
-      const std::vector<Vec3>& body = tmpl.prism->vertices();
-      world.resize(body.size());
-      for (std::size_t v = 0; v < body.size(); ++v) world[v] = c + rot * body[v];
-      const physics::BodyStep lastStep{c, motion_.lastDisplacement[i], motion_.lastRotation[i]};
-      const BodyWallLoads walls =
-          evaluateBodyWalls(config_.box, world, c, tmpl.boundingRadius, wallReach(), wp, lastStep,
-                            motion_.wallHistory[i], wallOut_[i]);
-      force += walls.force;
-      torque += walls.torque;
-      scale += walls.scale;
-      supported = supported || walls.touching;
-      inContact = inContact || walls.touching;
-      for (const Wall w : kWalls) {
-        const physics::WallContactForce& out = wallOut_[i][w];
-        if (!(out.contact || out.gap < 2.0 * reachStep)) continue;
+      if (walls_.anyNear(i)) {
+        thread_local std::vector<Vec3> world;
+        const Mat3 rot = config_.orientations[i].toRotationMatrix();
+        const std::vector<Vec3>& body = tmpl.prism->vertices();
+        world.resize(body.size());
+        for (std::size_t v = 0; v < body.size(); ++v) world[v] = c + rot * body[v];
+        const physics::BodyStep lastStep{c, motion_.lastDisplacement[i], motion_.lastRotation[i]};
+        const BodyWallLoads walls =
+            evaluateBodyWalls(config_.box, world, c, wp, lastStep, walls_, i);
+        force += walls.force;
+        torque += walls.torque;
+        scale += walls.scale;
+        supported = supported || walls.touching;
+        inContact = inContact || walls.touching;
+      }
+      // Walls beyond reach are farther than 2 reachStep (wallReach()).
+      walls_.forEachNear(i, [&](Wall w, const physics::WallContactForce& out) {
+        if (!(out.contact || out.gap < 2.0 * reachStep)) return;
         // The normal spring along the wall's axis; with friction the shear spring along the
         // two axes in the wall's plane. Without it a platelet on a floor with friction kept its
         // true mass along the floor, under a 300 N/m shear spring (omega dt ~ 1e5), and slid
@@ -519,7 +522,7 @@ void Simulation::gatherLoads() {
         if (wp.friction > 0)
           for (int a = 0; a < 3; ++a)
             if (a != axis) wallStiffness[a] += wp.shearStiffness;
-      }
+      });
     }
 
     // Gravity with the buoyant density, along -z.
@@ -549,7 +552,7 @@ bool Simulation::clustersCarry() const { return params_.walls && params_.integra
 void Simulation::markCarriedClusters() {
   // A platelet is supported when its cluster rests on the floor (or a side wall with
   // friction), not merely when a pair force acts on it: a floc in the water is falling.
-  labelClusters(pairs_, pairOut_, wallOut_, config_.templateIds, library_, wallContact_,
+  labelClusters(pairs_, pairOut_, walls_, config_.templateIds, library_, wallContact_,
                 params_.interaction.mechanicalGap, wallReach(), params_.wallFriction > 0,
                 clusters_);
   for (std::size_t i = 0; i < config_.size(); ++i)
@@ -558,7 +561,7 @@ void Simulation::markCarriedClusters() {
 
 void Simulation::moveBodies() {
   const StepView view{library_, params_,  wallContact_, config_.box,    dt_,        loads_,
-                      pairs_,   pairOut_, pairBlock_,   bodyPairStart_, bodyPairs_, wallOut_};
+                      pairs_,   pairOut_, pairBlock_,   bodyPairStart_, bodyPairs_, walls_};
   if (params_.integrator.mode == IntegratorMode::Dynamic) {
     integrateDynamic(view, config_, motion_, report_);
     return;
@@ -609,15 +612,14 @@ void Simulation::reduceStatistics(double topWallStep) {
     sumMass += report_.massRatio[i];
     st.maxInertiaRatio = std::max(st.maxInertiaRatio, report_.massRatio[i]);
     if (params_.walls) {
-      for (const Wall w : kWalls) {
-        const physics::WallContactForce& out = wallOut_[i][w];
-        if (!out.contact) continue;
+      walls_.forEachNear(i, [&](Wall w, const physics::WallContactForce& out) {
+        if (!out.contact) return;
         st.wallForce[w] += out.force.dot(wallPlane(config_.box, w).normal);
         if (w == Wall::Top)
           st.topWallStiffness +=
               wallContact_[static_cast<std::size_t>(config_.templateIds[i])].normalStiffness;
-      }
-      st.topWallClearance = std::min(st.topWallClearance, wallOut_[i][Wall::Top].gap);
+      });
+      st.topWallClearance = std::min(st.topWallClearance, walls_.gap(i, Wall::Top));
     }
   }
   st.meanForceRatio = sumScale > 0 ? sumNet / sumScale : 0.0;
@@ -666,7 +668,7 @@ void Simulation::step(double topWallStep) {
       params_.integrator.clusterFall)
     fallFloatingClusters(
         clusters_,
-        {pairs_, pairOut_, wallOut_, config_.templateIds, library_, report_.displacement,
+        {pairs_, pairOut_, walls_, config_.templateIds, library_, report_.displacement,
          params_.interaction.mechanicalGap, params_.integrator.freeStep},
         config_.positions, motion_, report_.displacement);
   lap(times.statistics);
@@ -708,9 +710,8 @@ std::vector<WallSample> Simulation::wallSamples() const {
   std::vector<WallSample> out;
   if (!params_.walls) return out;
   for (std::size_t i = 0; i < config_.size(); ++i) {
-    for (const Wall w : kWalls) {
-      const physics::WallContactForce& f = wallOut_[i][w];
-      if (!f.contact) continue;
+    walls_.forEachNear(i, [&](Wall w, const physics::WallContactForce& f) {
+      if (!f.contact) return;
       WallSample s;
       s.body = static_cast<int>(i);
       s.wall = wallIndex(w);
@@ -721,7 +722,7 @@ std::vector<WallSample> Simulation::wallSamples() const {
       s.centroid = f.point + config_.box.minimumImage(config_.positions[i] -
                                                       motion_.lastDisplacement[i] - f.point);
       out.push_back(s);
-    }
+    });
   }
   return out;
 }

@@ -29,6 +29,7 @@
 #include "engine/core/relaxation/relaxation.hpp"
 #include "engine/core/simulation_params.hpp"
 #include "engine/core/step_stats.hpp"
+#include "engine/core/wall_contacts.hpp"
 #include "engine/core/walls.hpp"
 #include "engine/observe/observables.hpp"
 #include "geometry/aabb_tree.hpp"
@@ -79,7 +80,7 @@ class Simulation {
   // and wall (xmin, xmax, ymin, ymax, zmin, zmax; all default when walls are off).
   const std::vector<Vec3>& velocities() const { return motion_.velocity; }
   const std::vector<Vec3>& angularVelocities() const { return motion_.angularVelocity; }
-  const std::vector<PerWall<physics::WallContactForce>>& wallContacts() const { return wallOut_; }
+  const WallContacts& wallContacts() const { return walls_; }
   // What acted on each body in the last step (forces, torques, force scales, support).
   const BodyLoads& loads() const { return loads_; }
 
@@ -175,7 +176,7 @@ class Simulation {
   BodyLoads loads_;
   BodyStepReport report_;
   FireState fire_;
-  std::vector<PerWall<physics::WallContactForce>> wallOut_;
+  WallContacts walls_;  // the contacts with the walls within reach
 
   // Pairs in (i, j) order and each body's pairs as (k, sign) sorted by k (CSR).
   std::vector<PairRecord> pairs_;

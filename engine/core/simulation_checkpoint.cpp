@@ -147,8 +147,8 @@ void Simulation::saveState(checkpoint::ByteWriter& out) const {
   }
   for (std::size_t i = 0; i < n; ++i) {
     for (const Wall w : kWalls) {
-      out.vec3(motion_.wallHistory[i][w].shearForce);
-      writeWallForce(out, wallOut_[i][w]);
+      out.vec3(walls_.history(i, w).shearForce);
+      writeWallForce(out, walls_.at(i, w));
     }
   }
   out.f64(fire_.timeScale);
@@ -275,13 +275,16 @@ void Simulation::restoreState(checkpoint::ByteReader& in) {
       if (!motion_.blockMass.empty()) motion_.blockMass[i].data()[k] = value;
     }
   }
-  motion_.wallHistory.assign(n, {});
-  wallOut_.assign(n, {});
-  for (std::size_t i = 0; i < n; ++i) {
-    for (const Wall w : kWalls) {
-      motion_.wallHistory[i][w].shearForce = in.vec3();
-      wallOut_[i][w] = readWallForce(in);
+  {
+    std::vector<PerWall<physics::WallContactHistory>> histories(n);
+    std::vector<PerWall<physics::WallContactForce>> outputs(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      for (const Wall w : kWalls) {
+        histories[i][w].shearForce = in.vec3();
+        outputs[i][w] = readWallForce(in);
+      }
     }
+    walls_.restore(histories, outputs);
   }
   fire_.timeScale = in.f64();
   fire_.mixing = in.f64();

@@ -1,6 +1,6 @@
 #include "engine/core/walls.hpp"
 
-#include <limits>
+#include "engine/core/wall_contacts.hpp"
 
 namespace claydem::engine {
 
@@ -33,24 +33,15 @@ physics::WallPlane wallPlane(const Box& box, Wall w) {
 }
 
 BodyWallLoads evaluateBodyWalls(const Box& box, const std::vector<Vec3>& world,
-                                const Vec3& centroid, double boundingRadius, double reach,
-                                const physics::WallContactParams& params,
-                                const physics::BodyStep& lastStep,
-                                PerWall<physics::WallContactHistory>& history,
-                                PerWall<physics::WallContactForce>& out) {
+                                const Vec3& centroid, const physics::WallContactParams& params,
+                                const physics::BodyStep& lastStep, WallContacts& contacts,
+                                std::size_t i) {
   BodyWallLoads loads;
   for (const Wall w : kWalls) {
-    const physics::WallPlane plane = wallPlane(box, w);
-    physics::WallContactForce& f = out[w];
-    const double bound = wallExists(box, w) ? plane.distance(centroid) - boundingRadius
-                                            : std::numeric_limits<double>::infinity();
-    if (bound > reach) {
-      f = physics::WallContactForce{};
-      f.gap = bound;  // a lower bound
-      history[w] = {};
-      continue;
-    }
-    f = physics::evaluateWallContact(world, plane, params, lastStep, history[w]);
+    if (!contacts.near(i, w)) continue;
+    physics::WallContactForce& f = contacts.outputEntry(i, w);
+    f = physics::evaluateWallContact(world, wallPlane(box, w), params, lastStep,
+                                     contacts.historyEntry(i, w));
     if (!f.contact) continue;
     loads.force += f.force;
     loads.torque += (f.point - centroid).cross(f.force);

@@ -15,6 +15,8 @@
 
 namespace claydem::engine {
 
+class WallContacts;
+
 enum class Wall : int { XMin = 0, XMax = 1, YMin = 2, YMax = 3, Floor = 4, Top = 5 };
 inline constexpr int kWallCount = 6;
 inline constexpr std::array<Wall, kWallCount> kWalls = {Wall::XMin, Wall::XMax,  Wall::YMin,
@@ -44,16 +46,13 @@ struct BodyWallLoads {
   bool touching = false;
 };
 
-// Evaluates the wall contacts of one body with world vertices `world` and centroid `centroid`:
-// walls farther than `reach` from its bounding sphere are skipped (their output records that
-// lower bound on the gap and their history is cleared), and so are the side walls of a
-// periodic box (gap: infinite). `lastStep` is the body's motion over
+// Evaluates the contacts of body i with world vertices `world` and centroid `centroid` with
+// the walls the step's plan put within its reach (`contacts`, wall_contacts.hpp; the others
+// are open and keep the plan's lower bound on their gap). `lastStep` is the body's motion over
 // the last step (the shear spring's increment).
 BodyWallLoads evaluateBodyWalls(const Box& box, const std::vector<Vec3>& world,
-                                const Vec3& centroid, double boundingRadius, double reach,
-                                const physics::WallContactParams& params,
-                                const physics::BodyStep& lastStep,
-                                PerWall<physics::WallContactHistory>& history,
-                                PerWall<physics::WallContactForce>& out);
+                                const Vec3& centroid, const physics::WallContactParams& params,
+                                const physics::BodyStep& lastStep, WallContacts& contacts,
+                                std::size_t i);
 
 }  // namespace claydem::engine

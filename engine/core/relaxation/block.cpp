@@ -87,12 +87,11 @@ void relaxBlock(const StepView& view, Configuration& config, BodyMotion& motion,
     Mat6 k = bodyStiffness(view, i, c);
     if (view.params.walls) {
       const physics::WallContactParams& wp = view.wallContact[static_cast<std::size_t>(templateId)];
-      for (const Wall w : kWalls) {
-        const physics::WallContactForce& f = view.wallOut[i][w];
+      view.wallOut.forEachNear(i, [&](Wall w, const physics::WallContactForce& f) {
         if (f.contact)
           addStiffnessPatch(k, wallPatch(f, wallPlane(view.box, w).normal, wp), c,
                             view.loads.force[i]);
-      }
+      });
     }
     // The floor: no mode lighter than soft_mode_floor times the mean stiffness.
     const double floor = ic.softModeFloor;

@@ -74,10 +74,10 @@ void relaxCapped(const StepView& view, Configuration& config, BodyMotion& motion
       const double landing =
           load / view.wallContact[static_cast<std::size_t>(config.templateIds[i])].normalStiffness;
       for (const Wall w : kWalls) {
-        const physics::WallContactForce& out = view.wallOut[i][w];
-        if (out.contact) continue;
-        if (out.gap > dm + ic.freeStep + 2.0 * tmpl.boundingRadius) continue;  // far away
-        const double allowed = 0.5 * std::max(out.gap - dm, 0.0) + landing;
+        if (view.wallOut.contact(i, w)) continue;
+        const double gap = view.wallOut.gap(i, w);
+        if (gap > dm + ic.freeStep + 2.0 * tmpl.boundingRadius) continue;  // far away
+        const double allowed = 0.5 * std::max(gap - dm, 0.0) + landing;
         const Vec3 inward = wallPlane(view.box, w).normal;
         const double translation = -inward.dot(v) * dt;
         double rotation = -std::numeric_limits<double>::infinity();

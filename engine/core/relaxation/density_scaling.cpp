@@ -32,7 +32,7 @@ void relaxDensityScaling(const StepView& view, Configuration& config, BodyMotion
     }
     const double wallK =
         view.wallContact[static_cast<std::size_t>(config.templateIds[i])].normalStiffness;
-    for (const Wall w : kWalls) k += view.wallOut[i][w].contact ? wallK : 0.0;
+    for (const Wall w : kWalls) k += view.wallOut.contact(i, w) ? wallK : 0.0;
     const double s = ic.stiffnessSafety;
     const double mass = std::max(tmpl.mass, s * k * dt * dt);
     const double inertia =

@@ -20,6 +20,7 @@
 #include "engine/core/pair_records.hpp"
 #include "engine/core/platelet_library.hpp"
 #include "engine/core/simulation_params.hpp"
+#include "engine/core/wall_contacts.hpp"
 #include "engine/core/walls.hpp"
 #include "physics/laws/wall_contact.hpp"
 #include "physics/stiffness_patch.hpp"
@@ -41,7 +42,7 @@ struct StepView {
   const std::vector<PairBlockInput>& pairBlock;
   const std::vector<int>& bodyPairStart;  // CSR: body i's pairs are bodyPairs[start[i]..start[i+1])
   const std::vector<int>& bodyPairs;      // k * 2 + (0: the body is pair k's body 1, 1: body 2)
-  const std::vector<PerWall<physics::WallContactForce>>& wallOut;
+  const WallContacts& wallOut;
 };
 
 // FIRE 2.0's global state (Guenole et al. 2020, Algorithm 2), saved in checkpoints.

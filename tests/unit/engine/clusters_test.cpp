@@ -53,7 +53,9 @@ struct Chain {
   }
   Clusters label(bool sideWallsCarry) const {
     Clusters out;
-    labelClusters(pairs, results, walls, templateIds, library, wallContact, 0.9, 1.8,
+    WallContacts contacts;  // every wall of every body as evaluated
+    contacts.restore(std::vector<PerWall<physics::WallContactHistory>>(walls.size()), walls);
+    labelClusters(pairs, results, contacts, templateIds, library, wallContact, 0.9, 1.8,
                   sideWallsCarry, out);
     return out;
   }
@@ -170,7 +172,7 @@ TEST(ClusterFall, AFlocInTheWaterLandsOnTheFloorAndRests) {
     if (s % 50 == 0 && checkRest(RestCriteria{}, sim.stats()).atRest) steps = s;
   }
   ASSERT_GT(steps, 0) << checkRest(RestCriteria{}, sim.stats()).failed;
-  EXPECT_TRUE(sim.wallContacts()[0][Wall::Floor].contact);
+  EXPECT_TRUE(sim.wallContacts().contact(0, Wall::Floor));
   EXPECT_EQ(sim.stats().unsupportedBodies, 0);
   EXPECT_NEAR(lowestPoint(sim, 0), kDm, 1e-6) << "on the floor, pressed by its weight only";
   EXPECT_GT(closest, kDm - 1e-6) << "never driven into the floor";

@@ -118,8 +118,8 @@ TEST(Guards, PlateletLandingOnTheFloorPassesEveryStep) {
       break;
   }
   EXPECT_LT(steps, 20000);
-  EXPECT_TRUE(sim.wallContacts()[0][Wall::Floor].contact);
-  EXPECT_GT(sim.wallContacts()[0][Wall::Floor].overlap, 0.0);
+  EXPECT_TRUE(sim.wallContacts().contact(0, Wall::Floor));
+  EXPECT_GT(sim.wallContacts().at(0, Wall::Floor).overlap, 0.0);
 }
 
 // Two platelets placed 19.5 nm into each other: u_n = d_m - d_n = 0.9 + 19.5 = 20.4 nm, more
@@ -189,7 +189,7 @@ TEST(Guards, WallOverlapLimitIsExclusiveAndNamesTheWall) {
   Simulation sim(templates(), assembly({{kOctagon32, Vec3(1500.0, 1500.0, 16.0 - 2.5)}}),
                  withoutGravity(true));
   sim.step();
-  const physics::WallContactForce& floor = sim.wallContacts()[0][Wall::Floor];
+  const physics::WallContactForce floor = sim.wallContacts().at(0, Wall::Floor);
   ASSERT_TRUE(floor.contact);
   EXPECT_NEAR(floor.overlap, 3.4, 1e-9);
   const double atLimit = floor.overlap / 32.0;

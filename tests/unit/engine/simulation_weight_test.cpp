@@ -110,7 +110,7 @@ TEST(SimulationWeight, APlateletOnAFloorWithFrictionDoesNotChatter) {
     sim.step();
     if (s > 1000) largest = std::max(largest, sim.stats().maxDisplacement);
   }
-  EXPECT_TRUE(sim.wallContacts()[0][Wall::Floor].contact);
+  EXPECT_TRUE(sim.wallContacts().contact(0, Wall::Floor));
   EXPECT_LT(largest, 1e-3) << "nm per step over steps 1001-2000";
 }
 
