@@ -1,5 +1,7 @@
 #include "engine/core/clusters.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <limits>
 
@@ -26,17 +28,35 @@ void link(std::vector<int>& parent, int a, int b) {
 
 }  // namespace
 
-void labelClusters(const std::vector<PairRecord>& pairs, const std::vector<PairResult>& results,
-                   const WallContacts& wallOut, const std::vector<int>& templateIds,
-                   const PlateletLibrary& library,
+void interactingLinks(const std::vector<PairRecord>& pairs, const std::vector<PairResult>& results,
+                      std::vector<std::vector<std::pair<int, int>>>& blocks,
+                      std::vector<std::pair<int, int>>& links) {
+  const std::size_t count = pairs.size();
+  const int threads = std::max(1, omp_get_max_threads());
+  blocks.resize(static_cast<std::size_t>(threads));
+#pragma omp parallel num_threads(threads)
+  {
+    const std::size_t b = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t t = static_cast<std::size_t>(threads);
+    std::vector<std::pair<int, int>>& mine = blocks[b];
+    mine.clear();
+    for (std::size_t k = count * b / t; k < count * (b + 1) / t; ++k)
+      if (results[k].interacting) mine.emplace_back(pairs[k].body1, pairs[k].body2);
+  }
+  links.clear();
+  for (const std::vector<std::pair<int, int>>& block : blocks)
+    links.insert(links.end(), block.begin(), block.end());
+}
+
+void labelClusters(const std::vector<std::pair<int, int>>& links, const WallContacts& wallOut,
+                   const std::vector<int>& templateIds, const PlateletLibrary& library,
                    const std::vector<physics::WallContactParams>& wallContact, double mechanicalGap,
                    double wallReach, bool sideWallsCarry, Clusters& out) {
   const std::size_t bodies = templateIds.size();
   std::vector<int>& root = out.root;
   root.resize(bodies);
   for (std::size_t i = 0; i < bodies; ++i) root[i] = static_cast<int>(i);
-  for (std::size_t k = 0; k < pairs.size(); ++k)
-    if (results[k].interacting) link(root, pairs[k].body1, pairs[k].body2);
+  for (const auto& [a, b] : links) link(root, a, b);
   for (std::size_t i = 0; i < bodies; ++i) root[i] = findRoot(root, static_cast<int>(i));
 
   // Per cluster (at its root): touching what carries, weight, lowest floor gap, softest

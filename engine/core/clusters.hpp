@@ -18,6 +18,7 @@
 // that its weight would press into a contact, and at most the free step.
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include "engine/core/body_state.hpp"
@@ -43,16 +44,23 @@ struct Clusters {
   int floatingBodies = 0;  // the platelets in them
 };
 
-// Labels the clusters of interacting pairs (pairs[k] with results[k].interacting) and marks
+// The interacting pairs (pairs[k] with results[k].interacting) as (body1, body2), in pair
+// order: what the labelling reads, 8 bytes a link instead of a 256-byte record and result for
+// every candidate pair (most of which do not interact). OpenMP, one block of pairs per thread;
+// `blocks` is its scratch.
+void interactingLinks(const std::vector<PairRecord>& pairs, const std::vector<PairResult>& results,
+                      std::vector<std::vector<std::pair<int, int>>>& blocks,
+                      std::vector<std::pair<int, int>>& links);
+
+// Labels the clusters of the interacting pairs `links` (interactingLinks) and marks
 // the carried ones from the bodies' wall contacts. A cluster whose lowest platelet is within
 // W / K_n of touching the floor (W the cluster's weight, K_n the softest contact of its
 // platelets with a wall) also counts as carried: at that depth a contact would carry no more
 // than its weight, and the floor contact of a bed pressed by its weight alone opens and closes
 // at that scale from one step to the next. wallReach: the gap within which wallOut holds the
-// exact gap (beyond it a lower bound, evaluateBodyWalls). O(pairs + bodies), serial.
-void labelClusters(const std::vector<PairRecord>& pairs, const std::vector<PairResult>& results,
-                   const WallContacts& wallOut, const std::vector<int>& templateIds,
-                   const PlateletLibrary& library,
+// exact gap (beyond it a lower bound, evaluateBodyWalls). O(links + bodies), serial.
+void labelClusters(const std::vector<std::pair<int, int>>& links, const WallContacts& wallOut,
+                   const std::vector<int>& templateIds, const PlateletLibrary& library,
                    const std::vector<physics::WallContactParams>& wallContact, double mechanicalGap,
                    double wallReach, bool sideWallsCarry, Clusters& out);
 

@@ -257,6 +257,7 @@ void Simulation::rebuildPairs() {
   // the list in place.
   const bool full = refit_.size() == n;
   if (!full || config_.box.periodic) {
+    const std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
     std::vector<std::vector<int>> hits(refit_.size());
     const long long count = static_cast<long long>(refit_.size());
 #pragma omp parallel for schedule(dynamic, 4)
@@ -264,6 +265,8 @@ void Simulation::rebuildPairs() {
       const std::size_t k = static_cast<std::size_t>(kk);
       overlappingImages(boxes_[static_cast<std::size_t>(refit_[k])], hits[k]);
     }
+    stageSeconds_.lists +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::vector<std::pair<int, int>> found;
     for (std::size_t k = 0; k < refit_.size(); ++k) {
       const int i = refit_[k];
@@ -321,28 +324,57 @@ void Simulation::overlappingImages(const geometry::Aabb& box, std::vector<int>& 
 }
 
 void Simulation::indexPairs() {
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point start = Clock::now();
   const std::size_t n = config_.size();
   // Every result is written by computePairs() before it is read: no initialisation needed.
   resizeWithHeadroom(pairOut_, pairs_.size());
   resizeWithHeadroom(pairBlock_, usesPatches() ? pairs_.size() : 0);
 
-  // CSR lists: each body's pairs in increasing k.
-  bodyPairStart_.assign(n + 1, 0);
-  for (const PairRecord& r : pairs_) {
-    ++bodyPairStart_[static_cast<std::size_t>(r.body1) + 1];
-    ++bodyPairStart_[static_cast<std::size_t>(r.body2) + 1];
-  }
-  for (std::size_t i = 0; i < n; ++i) bodyPairStart_[i + 1] += bodyPairStart_[i];
-  bodyPairs_.assign(static_cast<std::size_t>(bodyPairStart_[n]), 0);
-  std::vector<int> fill(bodyPairStart_.begin(), bodyPairStart_.end() - 1);
-  for (std::size_t k = 0; k < pairs_.size(); ++k) {
-    const PairRecord& r = pairs_[k];
-    bodyPairs_[static_cast<std::size_t>(fill[static_cast<std::size_t>(r.body1)]++)] =
-        static_cast<int>(2 * k);
-    bodyPairs_[static_cast<std::size_t>(fill[static_cast<std::size_t>(r.body2)]++)] =
-        static_cast<int>(2 * k + 1);
+  // CSR lists: each body's pairs in increasing k. The pairs are cut into one block per
+  // thread, in order; each block counts its bodies' entries, and then writes them after those
+  // of the blocks before it, so the lists are the same for any number of threads. Reading the
+  // records (136 bytes each for two ints) is what this costs: at 128,000 octagons it was
+  // most of the serial share of a step (docs/PERFORMANCE.md).
+  const std::size_t pairCount = pairs_.size();
+  const int blocks = std::max(1, omp_get_max_threads());
+  const std::size_t blockCount = static_cast<std::size_t>(blocks);
+  blockSlots_.assign(blockCount * n, 0);
+  bodyPairStart_.resize(n + 1);
+  bodyPairs_.resize(2 * pairCount);
+#pragma omp parallel num_threads(blocks)
+  {
+    const std::size_t b = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t lo = pairCount * b / blockCount, hi = pairCount * (b + 1) / blockCount;
+    int* slot = blockSlots_.data() + b * n;
+    for (std::size_t k = lo; k < hi; ++k) {
+      ++slot[pairs_[k].body1];
+      ++slot[pairs_[k].body2];
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      // Each block's first slot for each body (serial, O(bodies x blocks)).
+      int total = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        bodyPairStart_[i] = total;
+        for (std::size_t c = 0; c < blockCount; ++c) {
+          int& entry = blockSlots_[c * n + i];
+          const int count = entry;
+          entry = total;
+          total += count;
+        }
+      }
+      bodyPairStart_[n] = total;
+    }
+    for (std::size_t k = lo; k < hi; ++k) {
+      const PairRecord& r = pairs_[k];
+      bodyPairs_[static_cast<std::size_t>(slot[r.body1]++)] = static_cast<int>(2 * k);
+      bodyPairs_[static_cast<std::size_t>(slot[r.body2]++)] = static_cast<int>(2 * k + 1);
+    }
   }
   needRebuild_ = false;
+  stageSeconds_.lists += std::chrono::duration<double>(Clock::now() - start).count();
 }
 
 void Simulation::computePairs() {
@@ -552,7 +584,11 @@ bool Simulation::clustersCarry() const { return params_.walls && params_.integra
 void Simulation::markCarriedClusters() {
   // A platelet is supported when its cluster rests on the floor (or a side wall with
   // friction), not merely when a pair force acts on it: a floc in the water is falling.
-  labelClusters(pairs_, pairOut_, walls_, config_.templateIds, library_, wallContact_,
+  const std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  interactingLinks(pairs_, pairOut_, linkBlocks_, links_);
+  stageSeconds_.lists +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  labelClusters(links_, walls_, config_.templateIds, library_, wallContact_,
                 params_.interaction.mechanicalGap, wallReach(), params_.wallFriction > 0,
                 clusters_);
   for (std::size_t i = 0; i < config_.size(); ++i)
@@ -649,19 +685,24 @@ void Simulation::step(double topWallStep) {
   const bool rebuilt = !refit_.empty();
   if (rebuilt) refitBoxes();
   lap(times.boxes);
+  const double listsBefore = times.lists;
   if (rebuilt) {
-    rebuildPairs();
+    rebuildPairs();  // adds its parallel parts to times.lists
     ++times.rebuilds;
     times.refits += static_cast<long long>(refit_.size());
   }
   lap(times.rebuild);
+  times.rebuild -= times.lists - listsBefore;
   computePairs();
   lap(times.pairs);
   gatherLoads();
   lap(times.loads);
-  // Serial, O(pairs): counted with the statistics.
+  // Serial, O(interacting pairs + bodies), counted with the statistics; the gathering of the
+  // interacting pairs is parallel, counted with the lists.
+  const double linksBefore = times.lists;
   if (clustersCarry()) markCarriedClusters();
   lap(times.statistics);
+  times.statistics -= times.lists - linksBefore;
   moveBodies();
   lap(times.motion);
   if (clustersCarry() && params_.integrator.mode == IntegratorMode::QuasiStatic &&

@@ -74,10 +74,14 @@ class Simulation {
   std::vector<WallSample> wallSamples() const;
   const std::vector<PairRecord>& pairRecords() const { return pairs_; }
   const std::vector<PairResult>& pairResults() const { return pairOut_; }
+  // CSR: body i's pairs are bodyPairs()[bodyPairStart()[i] .. bodyPairStart()[i + 1]), each
+  // 2k (the body is pair k's body 1) or 2k + 1 (its body 2), in increasing k.
+  const std::vector<int>& bodyPairStart() const { return bodyPairStart_; }
+  const std::vector<int>& bodyPairs() const { return bodyPairs_; }
 
   // Guards (engine/core/guards.cpp)
-  // Read-only views of the body velocities and of the last step's wall contacts, per body
-  // and wall (xmin, xmax, ymin, ymax, zmin, zmax; all default when walls are off).
+  // Read-only views of the body velocities and of the last step's wall contacts (those
+  // within reach; none when walls are off).
   const std::vector<Vec3>& velocities() const { return motion_.velocity; }
   const std::vector<Vec3>& angularVelocities() const { return motion_.angularVelocity; }
   const WallContacts& wallContacts() const { return walls_; }
@@ -184,7 +188,10 @@ class Simulation {
   std::vector<PairBlockInput> pairBlock_;  // per pair, if usesPatches(); else empty
   std::array<int, 3> pairCounts_{};        // this step's evaluated, interacting, contact pairs
   std::vector<int> bodyPairStart_;
-  std::vector<int> bodyPairs_;  // k * 2 + (0: body is 1, 1: body is 2)
+  std::vector<int> bodyPairs_;   // k * 2 + (0: body is 1, 1: body is 2)
+  std::vector<int> blockSlots_;  // indexPairs(): per thread block and body, its next slot
+  std::vector<std::vector<std::pair<int, int>>> linkBlocks_;  // interactingLinks()' scratch
+  std::vector<std::pair<int, int>> links_;                    // this step's interacting pairs
   geometry::AabbTree tree_;
   std::vector<geometry::Aabb> boxes_;     // each body's box in the tree
   std::vector<int> refit_;                // this step's bodies to refit, in increasing order

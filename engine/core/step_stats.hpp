@@ -34,16 +34,17 @@ struct StepStats {
 // last resetStageSeconds(), for the benchmarks (the serial fraction of a step, issue 12).
 // Not part of the simulation's state: never checkpointed, never read by the physics.
 struct StageSeconds {
-  double boxes = 0;       // broad phase: which bodies moved, their new boxes (parallel)
-  double rebuild = 0;     // broad phase: tree, candidate pairs, merge and CSR lists (serial)
-  double pairs = 0;       // narrow phase and pair law (parallel)
-  double loads = 0;       // per-body loads: pairs, walls, gravity (parallel)
-  double motion = 0;      // the integrator (parallel)
-  double statistics = 0;  // StepStats, the rebuild trigger, the clusters and their fall
+  double boxes = 0;    // broad phase: which bodies moved, their new boxes (parallel)
+  double rebuild = 0;  // broad phase: tree, candidate pairs, merge (serial)
+  double lists = 0;  // the refitted boxes' queries, the CSR lists, the interacting pairs (parallel)
+  double pairs = 0;  // narrow phase and pair law (parallel)
+  double loads = 0;  // per-body loads: pairs, walls, gravity (parallel)
+  double motion = 0;                  // the integrator (parallel)
+  double statistics = 0;              // StepStats, the rebuild trigger, the clusters and their fall
   long long steps = 0, rebuilds = 0;  // steps, and steps that refitted any box
   long long refits = 0;               // boxes refitted, summed over the steps
 
-  double total() const { return boxes + rebuild + pairs + loads + motion + statistics; }
+  double total() const { return boxes + rebuild + lists + pairs + loads + motion + statistics; }
   double serial() const { return rebuild + statistics; }
 };
 

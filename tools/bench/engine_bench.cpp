@@ -210,6 +210,7 @@ void BM_EngineStep(benchmark::State& state) {
   const double total = t.total() > 0 ? t.total() : 1.0;
   state.counters["boxes_share"] = t.boxes / total;
   state.counters["rebuild_share"] = t.rebuild / total;
+  state.counters["lists_share"] = t.lists / total;
   state.counters["serial_share"] = t.serial() / total;
   state.counters["refits_per_step"] =
       t.steps > 0 ? static_cast<double>(t.refits) / static_cast<double>(t.steps) : 0.0;

@@ -170,12 +170,13 @@ def engine_section(rows, title="Engine step (settled assemblies)", description=N
     # Where a step's time goes on one thread (Simulation::stageSeconds): the serial stages
     # are the tree's update with the pair-list merge and the statistics.
     stage_keys = [("boxes_share", "moved bodies, boxes"), ("rebuild_share", "tree and pair list"),
+                  ("lists_share", "queries and CSR lists"),
                   ("pairs_share", "pairs"), ("loads_share", "loads"),
                   ("motion_share", "motion"), ("statistics_share", "statistics")]
     one = [n for n in sizes if (n, 1) in cases and "pairs_share" in cases[(n, 1)]]
     if one:
         out.append("Share of a step's wall time per stage, one thread (serial: *tree and pair "
-                   "list* and *statistics*; the rest runs in OpenMP loops); the Amdahl "
+                   "list* and *statistics*; the rest, *queries and CSR lists* included, runs in OpenMP loops); the Amdahl "
                    "estimate S(16) = 1 / (f + (1 - f) / 16) from the serial share f:\n")
         out.append("| N | " + " | ".join(label for _, label in stage_keys)
                    + " | serial share f | S(16) |")

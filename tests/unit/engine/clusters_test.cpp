@@ -55,8 +55,11 @@ struct Chain {
     Clusters out;
     WallContacts contacts;  // every wall of every body as evaluated
     contacts.restore(std::vector<PerWall<physics::WallContactHistory>>(walls.size()), walls);
-    labelClusters(pairs, results, contacts, templateIds, library, wallContact, 0.9, 1.8,
-                  sideWallsCarry, out);
+    std::vector<std::vector<std::pair<int, int>>> blocks;
+    std::vector<std::pair<int, int>> links;
+    interactingLinks(pairs, results, blocks, links);
+    labelClusters(links, contacts, templateIds, library, wallContact, 0.9, 1.8, sideWallsCarry,
+                  out);
     return out;
   }
 };
@@ -96,6 +99,29 @@ TEST(Clusters, WithinItsWeightsOverlapOfTheFloorAClusterIsCarried) {
   c.walls[4][Wall::Floor].gap = 0.9 + 2.0 * landing;
   EXPECT_FALSE(c.label(false).carried[2]);
   EXPECT_EQ(c.label(false).floatingBodies, 5);
+}
+
+// The links are the interacting pairs in pair order, whatever the number of threads (one
+// block of pairs each).
+TEST(Clusters, TheLinksAreTheInteractingPairsInOrderForAnyThreadCount) {
+  std::vector<PairRecord> pairs;
+  std::vector<PairResult> results;
+  std::vector<std::pair<int, int>> expected;
+  for (int k = 0; k < 1000; ++k) {
+    pairs.push_back(record(k % 37, 40 + k));
+    const bool interacting = (k * 7919) % 5 == 0;
+    results.push_back(result(interacting));
+    if (interacting) expected.emplace_back(k % 37, 40 + k);
+  }
+  const int before = omp_get_max_threads();
+  std::vector<std::vector<std::pair<int, int>>> blocks;
+  for (const int threads : {1, 2, 3}) {
+    omp_set_num_threads(threads);
+    std::vector<std::pair<int, int>> links = {{-1, -1}};  // replaced, not appended to
+    interactingLinks(pairs, results, blocks, links);
+    EXPECT_EQ(links, expected) << threads << " threads";
+  }
+  omp_set_num_threads(before);
 }
 
 constexpr int kOctagon = 0;  // the regular octagon, 0.64 um^2, 40 nm thick

@@ -5,6 +5,7 @@
 // and was evaluated, the list is strictly sorted, and the refits were incremental (not the
 // whole assembly each time), so the check is not vacuous.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
 #include <random>
@@ -95,6 +96,50 @@ TEST(SimulationBroadPhase, EveryPairWithinTheCutOffIsEvaluatedWithIncrementalRef
   EXPECT_GT(t.refits, 3 * static_cast<long long>(n));
   EXPECT_LT(t.refits, t.rebuilds * static_cast<long long>(n) / 4)
       << "refits are per body, not of the whole assembly";
+}
+
+// The per-body CSR lists (built in one block of pairs per thread) against brute force, step by
+// step as the list changes, and the same for 1 and 3 threads.
+TEST(SimulationBroadPhase, EachBodysPairListIsItsPairsInIncreasingOrderForAnyThreadCount) {
+  const std::vector<geometry::Prism> prisms = geometry::paperTemplates();
+  std::vector<Vec3> velocity, spin;
+  const Configuration start = lattice(prisms, velocity, spin);
+  SimulationParams params = testing_support::freeFlightParams();
+  params.walls = false;
+  const int threadsBefore = omp_get_max_threads();
+  std::vector<std::vector<int>> lists[2];
+  int changes = 0;
+  for (int run = 0; run < 2; ++run) {
+    omp_set_num_threads(run == 0 ? 1 : 3);
+    Simulation sim(prisms, start, params);
+    for (std::size_t i = 0; i < start.size(); ++i) {
+      sim.velocities()[i] = velocity[i];
+      sim.setAngularVelocity(i, spin[i]);
+    }
+    std::size_t lastCount = 0;
+    for (int s = 0; s < 300; ++s) {
+      sim.step();
+      const std::vector<PairRecord>& pairs = sim.pairRecords();
+      if (run == 0 && pairs.size() != lastCount) ++changes;
+      lastCount = pairs.size();
+      std::vector<std::vector<int>> expected(start.size());
+      for (std::size_t k = 0; k < pairs.size(); ++k) {
+        expected[static_cast<std::size_t>(pairs[k].body1)].push_back(static_cast<int>(2 * k));
+        expected[static_cast<std::size_t>(pairs[k].body2)].push_back(static_cast<int>(2 * k + 1));
+      }
+      const std::vector<int>& first = sim.bodyPairStart();
+      ASSERT_EQ(first.size(), start.size() + 1);
+      for (std::size_t i = 0; i < start.size(); ++i) {
+        const std::vector<int> got(sim.bodyPairs().begin() + first[i],
+                                   sim.bodyPairs().begin() + first[i + 1]);
+        ASSERT_EQ(got, expected[i]) << "body " << i << ", step " << s;
+      }
+      if (s % 50 == 49) lists[run].push_back(sim.bodyPairs());
+    }
+  }
+  omp_set_num_threads(threadsBefore);
+  EXPECT_GT(changes, 5) << "the list changed as pairs came and went";
+  EXPECT_EQ(lists[0], lists[1]);
 }
 
 }  // namespace
