@@ -29,8 +29,7 @@ void link(std::vector<int>& parent, int a, int b) {
 }  // namespace
 
 void interactingLinks(const std::vector<PairRecord>& pairs, const std::vector<PairResult>& results,
-                      std::vector<std::vector<std::pair<int, int>>>& blocks,
-                      std::vector<std::pair<int, int>>& links) {
+                      Links& blocks) {
   const std::size_t count = pairs.size();
   const int threads = std::max(1, omp_get_max_threads());
   blocks.resize(static_cast<std::size_t>(threads));
@@ -43,12 +42,9 @@ void interactingLinks(const std::vector<PairRecord>& pairs, const std::vector<Pa
     for (std::size_t k = count * b / t; k < count * (b + 1) / t; ++k)
       if (results[k].interacting) mine.emplace_back(pairs[k].body1, pairs[k].body2);
   }
-  links.clear();
-  for (const std::vector<std::pair<int, int>>& block : blocks)
-    links.insert(links.end(), block.begin(), block.end());
 }
 
-void labelClusters(const std::vector<std::pair<int, int>>& links, const WallContacts& wallOut,
+void labelClusters(const Links& links, const WallContacts& wallOut,
                    const std::vector<int>& templateIds, const PlateletLibrary& library,
                    const std::vector<physics::WallContactParams>& wallContact, double mechanicalGap,
                    double wallReach, bool sideWallsCarry, Clusters& out) {
@@ -56,7 +52,8 @@ void labelClusters(const std::vector<std::pair<int, int>>& links, const WallCont
   std::vector<int>& root = out.root;
   root.resize(bodies);
   for (std::size_t i = 0; i < bodies; ++i) root[i] = static_cast<int>(i);
-  for (const auto& [a, b] : links) link(root, a, b);
+  for (const std::vector<std::pair<int, int>>& block : links)
+    for (const auto& [a, b] : block) link(root, a, b);
   for (std::size_t i = 0; i < bodies; ++i) root[i] = findRoot(root, static_cast<int>(i));
 
   // Per cluster (at its root): touching what carries, weight, lowest floor gap, softest

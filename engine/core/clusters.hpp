@@ -44,13 +44,13 @@ struct Clusters {
   int floatingBodies = 0;  // the platelets in them
 };
 
-// The interacting pairs (pairs[k] with results[k].interacting) as (body1, body2), in pair
-// order: what the labelling reads, 8 bytes a link instead of a 256-byte record and result for
-// every candidate pair (most of which do not interact). OpenMP, one block of pairs per thread;
-// `blocks` is its scratch.
+// The interacting pairs (pairs[k] with results[k].interacting) as (body1, body2), in blocks
+// whose concatenation is in pair order: what the labelling reads, 8 bytes a link instead of a
+// 256-byte record and result for every candidate pair (most of which do not interact).
+using Links = std::vector<std::vector<std::pair<int, int>>>;
+// OpenMP, one block of pairs per thread; `links` keeps its capacity from step to step.
 void interactingLinks(const std::vector<PairRecord>& pairs, const std::vector<PairResult>& results,
-                      std::vector<std::vector<std::pair<int, int>>>& blocks,
-                      std::vector<std::pair<int, int>>& links);
+                      Links& links);
 
 // Labels the clusters of the interacting pairs `links` (interactingLinks) and marks
 // the carried ones from the bodies' wall contacts. A cluster whose lowest platelet is within
@@ -59,7 +59,7 @@ void interactingLinks(const std::vector<PairRecord>& pairs, const std::vector<Pa
 // than its weight, and the floor contact of a bed pressed by its weight alone opens and closes
 // at that scale from one step to the next. wallReach: the gap within which wallOut holds the
 // exact gap (beyond it a lower bound, evaluateBodyWalls). O(links + bodies), serial.
-void labelClusters(const std::vector<std::pair<int, int>>& links, const WallContacts& wallOut,
+void labelClusters(const Links& links, const WallContacts& wallOut,
                    const std::vector<int>& templateIds, const PlateletLibrary& library,
                    const std::vector<physics::WallContactParams>& wallContact, double mechanicalGap,
                    double wallReach, bool sideWallsCarry, Clusters& out);

@@ -341,7 +341,7 @@ void Simulation::indexPairs() {
   const std::size_t blockCount = static_cast<std::size_t>(blocks);
   blockSlots_.assign(blockCount * n, 0);
   bodyPairStart_.resize(n + 1);
-  bodyPairs_.resize(2 * pairCount);
+  resizeWithHeadroom(bodyPairs_, 2 * pairCount);
 #pragma omp parallel num_threads(blocks)
   {
     const std::size_t b = static_cast<std::size_t>(omp_get_thread_num());
@@ -585,7 +585,7 @@ void Simulation::markCarriedClusters() {
   // A platelet is supported when its cluster rests on the floor (or a side wall with
   // friction), not merely when a pair force acts on it: a floc in the water is falling.
   const std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
-  interactingLinks(pairs_, pairOut_, linkBlocks_, links_);
+  interactingLinks(pairs_, pairOut_, links_);
   stageSeconds_.lists +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   labelClusters(links_, walls_, config_.templateIds, library_, wallContact_,

@@ -190,8 +190,7 @@ class Simulation {
   std::vector<int> bodyPairStart_;
   std::vector<int> bodyPairs_;   // k * 2 + (0: body is 1, 1: body is 2)
   std::vector<int> blockSlots_;  // indexPairs(): per thread block and body, its next slot
-  std::vector<std::vector<std::pair<int, int>>> linkBlocks_;  // interactingLinks()' scratch
-  std::vector<std::pair<int, int>> links_;                    // this step's interacting pairs
+  Links links_;                  // this step's interacting pairs (interactingLinks)
   geometry::AabbTree tree_;
   std::vector<geometry::Aabb> boxes_;     // each body's box in the tree
   std::vector<int> refit_;                // this step's bodies to refit, in increasing order

@@ -55,9 +55,8 @@ struct Chain {
     Clusters out;
     WallContacts contacts;  // every wall of every body as evaluated
     contacts.restore(std::vector<PerWall<physics::WallContactHistory>>(walls.size()), walls);
-    std::vector<std::vector<std::pair<int, int>>> blocks;
-    std::vector<std::pair<int, int>> links;
-    interactingLinks(pairs, results, blocks, links);
+    Links links;
+    interactingLinks(pairs, results, links);
     labelClusters(links, contacts, templateIds, library, wallContact, 0.9, 1.8, sideWallsCarry,
                   out);
     return out;
@@ -114,12 +113,13 @@ TEST(Clusters, TheLinksAreTheInteractingPairsInOrderForAnyThreadCount) {
     if (interacting) expected.emplace_back(k % 37, 40 + k);
   }
   const int before = omp_get_max_threads();
-  std::vector<std::vector<std::pair<int, int>>> blocks;
+  Links links = {{{-1, -1}}};  // replaced, not appended to
   for (const int threads : {1, 2, 3}) {
     omp_set_num_threads(threads);
-    std::vector<std::pair<int, int>> links = {{-1, -1}};  // replaced, not appended to
-    interactingLinks(pairs, results, blocks, links);
-    EXPECT_EQ(links, expected) << threads << " threads";
+    interactingLinks(pairs, results, links);
+    std::vector<std::pair<int, int>> joined;
+    for (const auto& block : links) joined.insert(joined.end(), block.begin(), block.end());
+    EXPECT_EQ(joined, expected) << threads << " threads";
   }
   omp_set_num_threads(before);
 }
