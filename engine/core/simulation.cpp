@@ -179,6 +179,13 @@ void resizeWithHeadroom(std::vector<T>& v, std::size_t size) {
   v.resize(size);
 }
 
+using Clock = std::chrono::steady_clock;
+
+// Seconds since `start` (the stage clocks of step()).
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
 }  // namespace
 
 void Simulation::mergePairList(const std::vector<std::pair<int, int>>& candidates) {
@@ -257,7 +264,7 @@ void Simulation::rebuildPairs() {
   // the list in place.
   const bool full = refit_.size() == n;
   if (!full || config_.box.periodic) {
-    const std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+    const Clock::time_point start = Clock::now();
     std::vector<std::vector<int>> hits(refit_.size());
     const long long count = static_cast<long long>(refit_.size());
 #pragma omp parallel for schedule(dynamic, 4)
@@ -265,8 +272,7 @@ void Simulation::rebuildPairs() {
       const std::size_t k = static_cast<std::size_t>(kk);
       overlappingImages(boxes_[static_cast<std::size_t>(refit_[k])], hits[k]);
     }
-    stageSeconds_.lists +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    stageSeconds_.lists += secondsSince(start);
     std::vector<std::pair<int, int>> found;
     for (std::size_t k = 0; k < refit_.size(); ++k) {
       const int i = refit_[k];
@@ -324,7 +330,6 @@ void Simulation::overlappingImages(const geometry::Aabb& box, std::vector<int>& 
 }
 
 void Simulation::indexPairs() {
-  using Clock = std::chrono::steady_clock;
   const Clock::time_point start = Clock::now();
   const std::size_t n = config_.size();
   // Every result is written by computePairs() before it is read: no initialisation needed.
@@ -374,7 +379,7 @@ void Simulation::indexPairs() {
     }
   }
   needRebuild_ = false;
-  stageSeconds_.lists += std::chrono::duration<double>(Clock::now() - start).count();
+  stageSeconds_.lists += secondsSince(start);
 }
 
 void Simulation::computePairs() {
@@ -584,10 +589,9 @@ bool Simulation::clustersCarry() const { return params_.walls && params_.integra
 void Simulation::markCarriedClusters() {
   // A platelet is supported when its cluster rests on the floor (or a side wall with
   // friction), not merely when a pair force acts on it: a floc in the water is falling.
-  const std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  const Clock::time_point start = Clock::now();
   interactingLinks(pairs_, pairOut_, links_);
-  stageSeconds_.lists +=
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  stageSeconds_.lists += secondsSince(start);
   labelClusters(links_, walls_, config_.templateIds, library_, wallContact_,
                 params_.interaction.mechanicalGap, wallReach(), params_.wallFriction > 0,
                 clusters_);
@@ -673,7 +677,6 @@ void Simulation::reduceStatistics(double topWallStep) {
 }
 
 void Simulation::step(double topWallStep) {
-  using Clock = std::chrono::steady_clock;
   StageSeconds& times = stageSeconds_;
   Clock::time_point mark = Clock::now();
   const auto lap = [&mark](double& into) {
