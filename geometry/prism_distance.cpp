@@ -401,55 +401,124 @@ PrismGjkResult prismGjk(const Prism& prism1, const Pose& pose1, const Prism& pri
   return result;
 }
 
+namespace {
+
+// Squared sine below which two unit edge directions count as parallel (no axis from them).
+constexpr double kParallelEdges2 = 1e-24;
+
+// min and max of (dx, dy) . p over a polygon's vertices p.
+void polygonRange(const Vec2* polygon, int n, double dx, double dy, double& lo, double& hi) {
+  lo = hi = polygon[0].x() * dx + polygon[0].y() * dy;
+  for (int i = 1; i < n; ++i) {
+    const double s = polygon[i].x() * dx + polygon[i].y() * dy;
+    lo = std::min(lo, s);
+    hi = std::max(hi, s);
+  }
+}
+
+// Distance from the origin (the polygon's centroid, inside it) to the nearest edge line of a
+// counter-clockwise polygon.
+double inradius(const Vec2* polygon, int n) {
+  double r = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < n; ++k) {
+    const Vec2& p = polygon[k];
+    const Vec2 e = polygon[k + 1 < n ? k + 1 : 0] - p;
+    r = std::min(r, (e.y() * p.x() - e.x() * p.y()) / e.norm());  // > 0: origin to the left
+  }
+  return std::max(r, 0.0);
+}
+
+}  // namespace
+
 ClosestPoints prismSeparatingAxis(const Prism& prism1, const Pose& pose1, const Prism& prism2,
                                   const Pose& pose2) {
-  // World vertices and the candidate axes: both prisms' face normals and the cross products
-  // of their edge directions (SAT is exact for the penetration depth of convex polytopes).
-  const Mat3 r1 = pose1.orientation.toRotationMatrix();
-  const Mat3 r2 = pose2.orientation.toRotationMatrix();
-  std::vector<Vec3> w1, w2, axes, edges1, edges2;
-  for (const Vec3& v : prism1.vertices()) w1.push_back(pose1.position + r1 * v);
-  for (const Vec3& v : prism2.vertices()) w2.push_back(pose2.position + r2 * v);
-  auto addPrism = [&](const Prism& prism, const Mat3& r, std::vector<Vec3>& edges) {
-    const Vec3 n = r.col(2);
-    axes.push_back(n);
-    edges.push_back(n);
-    const int count = prism.edgeCount();
-    const std::vector<Vec3>& v = prism.vertices();
-    for (int k = 0; k < count; ++k) {
-      const Vec3 e =
-          r * (v[static_cast<std::size_t>((k + 1) % count)] - v[static_cast<std::size_t>(k)]);
-      edges.push_back(e.normalized());
-      axes.push_back(e.cross(n).normalized());
+  // In body 2's frame, as prismGjk: prism 2 axis-aligned at the origin, prism 1 placed by
+  // x = rot x_body1 + shift, so that coordinates stay of the platelet size.
+  ClosestPoints out;
+  const Quat q2 = pose2.orientation.normalized();
+  const Quat q2inv = q2.conjugate();
+  const Mat3 rot = (q2inv * pose1.orientation).normalized().toRotationMatrix();
+  const Mat3 rotT = rot.transpose();
+  const Vec3 shift = q2inv * (pose1.position - pose2.position);
+  if (!rot.allFinite() || !shift.allFinite()) return out;  // valid = false
+
+  const Vec2* poly1 = prism1.polygon().vertices().data();
+  const Vec2* poly2 = prism2.polygon().vertices().data();
+  const int n1 = prism1.polygon().size(), n2 = prism2.polygon().size();
+  const double half1 = prism1.halfThickness(), half2 = prism2.halfThickness();
+
+  // The signed separation along a unit axis is the larger of body 1 above body 2 along it and
+  // below: min_1 - max_2 along +axis or along -axis. Its largest value over the axes below is
+  // the separation of the two convex polytopes if they are apart (a lower bound on their
+  // distance) and minus their penetration depth if they overlap (SAT: the minimum
+  // translation is along a face normal of either or the cross product of an edge of each).
+  double best = -std::numeric_limits<double>::infinity();
+  Vec3 bestAxis = Vec3::UnitZ();
+  double bestMin1 = 0, bestMax2 = 0;  // along bestAxis, oriented from body 2 towards body 1
+  // Pruning: each polygon contains the disc of radius r about its centroid (the body
+  // origin) that touches its nearest edge, so along a unit axis a prism reaches at least
+  // w = r |a_xy| + (t/2) |a_z| (body-frame components) to either side of its centroid, and
+  // the separation is at most |a . shift| - w1 - w2. An axis whose bound cannot beat the best
+  // so far would not have replaced it (the comparison is strict), so skipping it changes
+  // nothing, not even the rounding; for thin platelets it skips almost every axis that is
+  // not close to both normals.
+  const double inner1 = inradius(poly1, n1), inner2 = inradius(poly2, n2);
+  auto test = [&](const Vec3& axis) {
+    const Vec3 a1 = rotT * axis;  // the axis in body 1's frame
+    const double centre1 = axis.dot(shift);
+    const double extrusion1 = std::abs(a1.z()) * half1, extrusion2 = std::abs(axis.z()) * half2;
+    const double reach = inner1 * std::sqrt(a1.x() * a1.x() + a1.y() * a1.y()) + extrusion1 +
+                         inner2 * std::sqrt(axis.x() * axis.x() + axis.y() * axis.y()) + extrusion2;
+    if (std::abs(centre1) - reach <= best) return;
+    double lo1 = 0, hi1 = 0, lo2 = 0, hi2 = 0;
+    polygonRange(poly1, n1, a1.x(), a1.y(), lo1, hi1);
+    polygonRange(poly2, n2, axis.x(), axis.y(), lo2, hi2);
+    lo1 += centre1 - extrusion1;
+    hi1 += centre1 + extrusion1;
+    lo2 -= extrusion2;
+    hi2 += extrusion2;
+    const double above = lo1 - hi2, below = lo2 - hi1;
+    if (above >= below) {
+      if (above > best) {
+        best = above;
+        bestAxis = axis;
+        bestMin1 = lo1;
+        bestMax2 = hi2;
+      }
+    } else if (below > best) {
+      best = below;
+      bestAxis = -axis;
+      bestMin1 = -hi1;
+      bestMax2 = -lo2;
     }
   };
-  addPrism(prism1, r1, edges1);
-  addPrism(prism2, r2, edges2);
+  // Unit edge directions: each prism's extrusion axis, then its polygon's edges (a lateral
+  // face's normal is its edge direction turned by 90 degrees about the extrusion axis).
+  thread_local std::vector<Vec3> edges1, edges2;
+  auto edgeDirections = [](const Vec2* polygon, int n, const Mat3& r, std::vector<Vec3>& edges) {
+    edges.clear();
+    edges.push_back(r.col(2));
+    for (int k = 0; k < n; ++k) {
+      const Vec2 e = (polygon[k + 1 < n ? k + 1 : 0] - polygon[k]).normalized();
+      edges.push_back(r * Vec3(e.x(), e.y(), 0.0));
+    }
+  };
+  edgeDirections(poly1, n1, rot, edges1);
+  edgeDirections(poly2, n2, Mat3::Identity(), edges2);
+  // Face normals first (the facets before the lateral faces), then the edge-edge axes.
+  for (const std::vector<Vec3>* edges : {&edges2, &edges1}) {
+    const Vec3& axisZ = edges->front();
+    test(axisZ);
+    for (std::size_t k = 1; k < edges->size(); ++k) test((*edges)[k].cross(axisZ));
+  }
   for (const Vec3& a : edges1) {
     for (const Vec3& b : edges2) {
       const Vec3 c = a.cross(b);
-      if (c.norm() > 1e-9) axes.push_back(c.normalized());
+      const double c2 = c.squaredNorm();
+      if (c2 > kParallelEdges2) test(c / std::sqrt(c2));
     }
   }
-  ClosestPoints out;
-  double best = -std::numeric_limits<double>::infinity();  // the largest signed separation
-  double bestMin1 = 0, bestMax2 = 0;
-  for (Vec3 axis : axes) {
-    if (axis.dot(pose1.position - pose2.position) < 0) axis = -axis;  // from 2 towards 1
-    double min1 = std::numeric_limits<double>::infinity(), max2 = -min1;
-    for (const Vec3& x : w1) min1 = std::min(min1, axis.dot(x));
-    for (const Vec3& x : w2) max2 = std::max(max2, axis.dot(x));
-    const double separation = min1 - max2;
-    if (separation > best) {
-      best = separation;
-      out.normal = axis;
-      bestMin1 = min1;
-      bestMax2 = max2;
-    }
-  }
-  out.distance = best;
-  out.valid = std::isfinite(best);
-  if (!out.valid) return out;
+  if (!std::isfinite(best)) return out;
 
   // Witness points on the contact: the centroids of each prism's support feature along the
   // axis (the vertices within a round-off band of the extreme: a vertex, an edge or a face),
@@ -457,23 +526,32 @@ ClosestPoints prismSeparatingAxis(const Prism& prism1, const Pose& pose1, const 
   // distance * normal exactly as for GJK/EPA. Single extreme vertices would do for the
   // distance but not for the contact point: on parallel faces they can be a platelet's
   // width apart.
-  const Vec3& n = out.normal;
+  const Vec3& n = bestAxis;
   const double band = 1e-9 * (1.0 + std::abs(bestMin1) + std::abs(bestMax2));
-  auto featureCentroid = [&](const std::vector<Vec3>& w, double extreme) {
+  auto featureCentroid = [&](const Vec2* polygon, int count, double half, const Mat3& r,
+                             const Vec3& offset, double extreme) {
     Vec3 sum = Vec3::Zero();
-    int count = 0;
-    for (const Vec3& x : w) {
-      if (std::abs(n.dot(x) - extreme) <= band) {
-        sum += x;
-        ++count;
+    int found = 0;
+    for (int k = 0; k < count; ++k) {
+      for (const double z : {-half, half}) {
+        const Vec3 x = r * Vec3(polygon[k].x(), polygon[k].y(), z) + offset;
+        if (std::abs(n.dot(x) - extreme) <= band) {
+          sum += x;
+          ++found;
+        }
       }
     }
-    return Vec3(sum / std::max(count, 1));
+    return Vec3(sum / std::max(found, 1));
   };
-  const Vec3 mean = 0.5 * (featureCentroid(w1, bestMin1) + featureCentroid(w2, bestMax2));
+  const Vec3 mean =
+      0.5 * (featureCentroid(poly1, n1, half1, rot, shift, bestMin1) +
+             featureCentroid(poly2, n2, half2, Mat3::Identity(), Vec3::Zero(), bestMax2));
   const Vec3 lateral = mean - n.dot(mean) * n;
-  out.pointOn1 = lateral + bestMin1 * n;
-  out.pointOn2 = lateral + bestMax2 * n;
+  out.distance = best;
+  out.normal = q2 * n;
+  out.pointOn1 = pose2.position + q2 * (lateral + bestMin1 * n);
+  out.pointOn2 = pose2.position + q2 * (lateral + bestMax2 * n);
+  out.valid = true;
   return out;
 }
 
@@ -481,6 +559,12 @@ ClosestPoints prismClosestPoints(const ConvexHull& hull1, const Pose& pose1,
                                  const ConvexHull& hull2, const Pose& pose2, PrismGjkCache* cache) {
   const PrismGjkResult r = prismGjk(hull1.prism(), pose1, hull2.prism(), pose2, cache);
   if (r.status == PrismGjkStatus::kSeparated) return r.points;
+  if (r.status == PrismGjkStatus::kTouching) {
+    // Touching or overlapping: the exact penetration depth from the separating axes, 4-5
+    // times cheaper than Bullet's EPA (docs/PERFORMANCE.md).
+    const ClosestPoints sat = prismSeparatingAxis(hull1.prism(), pose1, hull2.prism(), pose2);
+    if (sat.valid) return sat;
+  }
   ClosestPoints c = closestPoints(hull1, pose1, hull2, pose2);  // Bullet GJK + EPA
   if (!c.valid) c = prismSeparatingAxis(hull1.prism(), pose1, hull2.prism(), pose2);
   return c;
@@ -490,6 +574,10 @@ ClosestPoints prismClosestPoints(const Prism& prism1, const Pose& pose1, const P
                                  const Pose& pose2, PrismGjkCache* cache) {
   const PrismGjkResult r = prismGjk(prism1, pose1, prism2, pose2, cache);
   if (r.status == PrismGjkStatus::kSeparated) return r.points;
+  if (r.status == PrismGjkStatus::kTouching) {
+    const ClosestPoints sat = prismSeparatingAxis(prism1, pose1, prism2, pose2);
+    if (sat.valid) return sat;
+  }
   const ConvexHull hull1(prism1);
   const ConvexHull hull2(prism2);
   ClosestPoints c = closestPoints(hull1, pose1, hull2, pose2);

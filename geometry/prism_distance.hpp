@@ -30,12 +30,12 @@ namespace claydem::geometry {
 inline constexpr double kPrismDistanceAccuracy = 1e-7;
 
 // Below this separation [nm] the prisms are treated as touching or overlapping and the
-// answer comes from Bullet's EPA (prismClosestPoints) instead.
+// answer comes from the separating axes (prismSeparatingAxis) instead.
 inline constexpr double kPrismTouchDistance = 1e-9;
 
 enum class PrismGjkStatus {
   kSeparated,     // points.valid, certified distance > kPrismTouchDistance
-  kTouching,      // distance below kPrismTouchDistance, or overlap: ask EPA
+  kTouching,      // distance below kPrismTouchDistance, or overlap: ask the separating axes
   kNotConverged,  // bounds did not meet (never observed in tests), or non-finite input
 };
 
@@ -63,17 +63,21 @@ struct PrismGjkCache {
 PrismGjkResult prismGjk(const Prism& prism1, const Pose& pose1, const Prism& prism2,
                         const Pose& pose2, PrismGjkCache* cache = nullptr);
 
-// Closest points for any pair: the prism GJK for separated prisms, Bullet's GJK/EPA
-// (closestPoints) for touching or overlapping ones or if the prism GJK does not certify.
-// valid = false only if Bullet fails as well.
+// Closest points for any pair: the prism GJK for separated prisms, the separating axes
+// (prismSeparatingAxis) for touching or overlapping ones, Bullet's GJK/EPA (closestPoints) if
+// the prism GJK does not certify. valid = false only if Bullet fails as well.
 ClosestPoints prismClosestPoints(const ConvexHull& hull1, const Pose& pose1,
                                  const ConvexHull& hull2, const Pose& pose2,
                                  PrismGjkCache* cache = nullptr);
 
-// Last resort when Bullet's EPA fails (touching or overlapping prisms, e.g. coincident
-// faces): the separating-axis test over the face normals and edge-edge cross products,
-// which gives the exact penetration depth of convex polytopes and its axis (a lower bound on
-// the distance when separated). Points are the support vertices along that axis.
+// The separating-axis test over both prisms' face normals and the cross products of their
+// edge directions, each axis taken both ways: the exact penetration depth of two convex
+// polytopes (distance < 0) and its axis, the normal from body 2 towards body 1; for separated
+// prisms a lower bound on the distance. Points: the centroids of the two support features
+// along the axis, at a common lateral position, so that pointOn1 - pointOn2 = distance *
+// normal. prismClosestPoints uses it for touching and overlapping prisms (about 15,000
+// instructions for the paper's templates against ~45,000 for Bullet's EPA), and as the last resort
+// when Bullet fails. valid = false only for non-finite poses.
 ClosestPoints prismSeparatingAxis(const Prism& prism1, const Pose& pose1, const Prism& prism2,
                                   const Pose& pose2);
 

@@ -15,10 +15,14 @@
 // interact with each other instead of with a wall.
 //
 // Each tile count's Simulation (paper Table 1 at 0.16 mol/L, quasi-static) is built once and
-// warmed up by kWarmUpSteps steps (pair lists built, GJK caches warm), then shared by the
-// 1- and 2-thread runs and by every repetition: the result of a step does not depend on the
-// thread count (SPEC 10), and a settled assembly barely changes over the steps timed. Each
-// run first takes kRewarmSteps untimed steps at its own thread count (OpenMP's thread team).
+// warmed up by kWarmUpSteps steps (pair lists built, GJK caches warm), and its state is then
+// saved (Simulation::saveState, the checkpoints' exact bits). Every run, 1 or 2 threads and
+// every repetition, restores that state and times the same fixed number of steps from it
+// (stepsTimed): the same work whatever the thread count (a step's result does not depend on
+// it, SPEC 10). A "settled" bed still moves: timing for a fixed time from a shared, evolving
+// simulation measured the 2-thread runs on a later, more relaxed bed (2026-12-25: 330
+// contact pairs against 520 for the 1-thread runs before them). Each run first takes
+// kRewarmSteps untimed steps at its own thread count (OpenMP's thread team).
 #include <benchmark/benchmark.h>
 #include <malloc.h>
 #include <omp.h>
@@ -34,6 +38,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/checkpoint/byte_stream.hpp"
 #include "engine/config/scenario_config.hpp"
 #include "engine/core/simulation.hpp"
 #include "engine/output/state_files.hpp"
@@ -51,6 +56,9 @@ namespace {
 
 constexpr int kWarmUpSteps = 30;
 constexpr int kRewarmSteps = 2;
+
+// Steps timed per run: about a second on one thread of the 2-core AMD EPYC, at least three.
+int stepsTimed(int tiles) { return std::max(3, 240 / (tiles * tiles)); }
 
 std::string statePath() {
   const char* env = std::getenv("CLAYDEM_BENCH_STATE");
@@ -134,6 +142,7 @@ double heapBytes() {
 
 struct WarmSimulation {
   std::unique_ptr<engine::Simulation> sim;
+  std::string warmState;       // saveState() after the warm-up: where every run starts
   double heapPerPlatelet = 0;  // heap grown by building it and its warm-up, per platelet [B]
 };
 
@@ -148,6 +157,9 @@ WarmSimulation& warmSimulation(int tiles) {
     for (int s = 0; s < kWarmUpSteps; ++s) warm.sim->step(0.0);
     warm.heapPerPlatelet =
         (heapBytes() - before) / static_cast<double>(warm.sim->configuration().size());
+    engine::checkpoint::ByteWriter out;
+    warm.sim->saveState(out);
+    warm.warmState = out.take();
   }
   return warm;
 }
@@ -164,6 +176,13 @@ void BM_EngineStep(benchmark::State& state) {
     return;
   }
   engine::Simulation& sim = *warm->sim;
+  try {
+    engine::checkpoint::ByteReader in(warm->warmState, "the benchmark's warm state");
+    sim.restoreState(in);
+  } catch (const std::exception& err) {
+    state.SkipWithError(err.what());
+    return;
+  }
   for (int s = 0; s < kRewarmSteps; ++s) sim.step(0.0);
   sim.resetStageSeconds();
 
@@ -221,12 +240,18 @@ void BM_EngineStep(benchmark::State& state) {
   state.SetLabel(std::to_string(static_cast<int>(n)) + " platelets, " + std::to_string(threads) +
                  (threads == 1 ? " thread" : " threads"));
 }
-BENCHMARK(BM_EngineStep)
-    ->ArgsProduct({{1, 2, 4, 8, 16}, {1, 2}})
-    ->ArgNames({"tiles", "threads"})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->MinTime(1.0);
+// One family per tile count, for its own fixed number of steps (stepsTimed).
+const bool kEngineStepRegistered = [] {
+  for (const int tiles : {1, 2, 4, 8, 16}) {
+    benchmark::RegisterBenchmark("BM_EngineStep", BM_EngineStep)
+        ->ArgsProduct({{tiles}, {1, 2}})
+        ->ArgNames({"tiles", "threads"})
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime()
+        ->Iterations(stepsTimed(tiles));
+  }
+  return true;
+}();
 
 // Generation of the initial cloud (engine/protocol/generation.hpp; paper 2.5): random
 // sequential insertion of N platelets at e = 21 with the default 20 nm minimum gap. It was a

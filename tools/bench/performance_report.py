@@ -140,11 +140,16 @@ def engine_section(rows, title="Engine step (settled assemblies)", description=N
     out = [f"## {title}\n"]
     if description:
         out.append(description + f" Tiled laterally {tiling} for larger N; 30 warm-up "
-                   "steps first; columns as in the section above.\n")
+                   "steps, then every run from the same saved state; columns as in the "
+                   "section above.\n")
     else:
         out.append("`bench_engine`: `Simulation::step` on a settled state file (quasi-static, "
                    f"paper Table 1 at 0.16 mol/L), tiled laterally {tiling} for larger "
-                   "N; 30 warm-up steps first. Not pinned: the thread count is set per case "
+                   "N; 30 warm-up steps, then every run (each thread count, each repetition) "
+                   "restores the state saved after them and times the same fixed number of "
+                   "steps: 240 at 500 platelets, 60 at 2,000, 15 at 8,000, 3 from 32,000 on "
+                   "(`stepsTimed` in tools/bench/engine_bench.cpp). Not pinned: the thread "
+                   "count is set per case "
                    "(`omp_set_num_threads`)"
                    + (f", `OMP_WAIT_POLICY={os.environ['CLAYDEM_ENGINE_WAIT_POLICY']}`"
                       if os.environ.get("CLAYDEM_ENGINE_WAIT_POLICY") else "")

@@ -35,6 +35,11 @@ constexpr double kDistanceTolerance = 1e-8;
 using testing::expectConsistent;
 using testing::kOnSolidTolerance;
 
+// "pair k kind K": which random pair a failure is about.
+std::string describe(std::size_t k, const testing::RandomPair& c) {
+  return "pair " + std::to_string(k) + " kind " + std::to_string(static_cast<int>(c.kind));
+}
+
 std::vector<Prism> templateSet() {
   // The paper's nine templates at two sizes: ~950 nm wide x 40 nm and ~530 nm x 60 nm.
   std::vector<Prism> prisms = paperTemplates();
@@ -82,8 +87,7 @@ TEST(PrismDistance, RandomNearPairsMatchBruteForceAndBullet) {
     const auto& c = pairs[k];
     const Prism& p1 = prisms[c.prism1];
     const Prism& p2 = prisms[c.prism2];
-    const std::string what =
-        "pair " + std::to_string(k) + " kind " + std::to_string(static_cast<int>(c.kind));
+    const std::string what = describe(k, c);
     const auto ref = bruteForceDistance(p1, c.pose1, p2, c.pose2);
     ASSERT_NEAR(ref.distance, c.distance, 1e-9) << what;  // generator self-check
 
@@ -191,9 +195,9 @@ TEST(PrismDistance, ForeignCacheDoesNotChangeTheAnswer) {
   }
 }
 
-// Overlap: the prism GJK declines (kTouching) and prismClosestPoints returns Bullet's EPA
+// Overlap: the prism GJK declines (kTouching) and prismClosestPoints returns the penetration
 // depth. Prism 1 sunk by delta into prism 2 with the facets stacked: depth delta along +z.
-TEST(PrismDistance, OverlapFallsBackToEpaDepth) {
+TEST(PrismDistance, OverlapGivesThePenetrationDepth) {
   const Prism lower = octagonPrism(450, 40);
   const Prism upper = octagonPrism(400, 50, 0.3);
   const ConvexHull h1(upper), h2(lower);
@@ -209,6 +213,78 @@ TEST(PrismDistance, OverlapFallsBackToEpaDepth) {
       EXPECT_LT((r.normal - Vec3::UnitZ()).norm(), 1e-6) << delta;
     }
   }
+}
+
+// The separating axes against Bullet's EPA and against the definition of the penetration
+// depth, on overlapping pairs of all four kinds (arbitrary, near-parallel, parallel and
+// perpendicular) from 1e-3 to 20 nm deep: the random near pairs above, prism 1 then moved
+// by its gap plus delta against the closest-point direction N (so that it overlaps by delta
+// along N, and the penetration depth is at most delta). Checked for each:
+// - the depth is at most delta, and agrees with EPA's (EPA converges to ~1e-7 nm), and so
+//   does the normal;
+// - it is a translation that separates: prism 1 moved by depth + eps along the normal is
+//   exactly eps from prism 2 (the prism GJK, certified), moved by depth - eps it overlaps;
+// - pointOn1 - pointOn2 = distance * normal, and the points are swapped with the bodies.
+TEST(PrismDistance, SeparatingAxesGiveEpaPenetrationDepths) {
+  const std::vector<Prism> prisms = templateSet();
+  std::vector<ConvexHull> hulls;
+  for (const Prism& p : prisms) hulls.emplace_back(p);
+  const auto pairs = testing::randomNearPairs(prisms, 2000, 11);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> logDelta(-3.0, std::log10(20.0));
+  constexpr double kEps = 0.01;  // nm
+  double worstEpa = 0, worstTranslation = 0, worstNormal = 0;
+  int compared = 0, bulletInvalid = 0;
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const auto& c = pairs[k];
+    const Prism& p1 = prisms[c.prism1];
+    const Prism& p2 = prisms[c.prism2];
+    const std::string what = describe(k, c);
+    const Vec3 closest = bruteForceDistance(p1, c.pose1, p2, c.pose2).normal();
+    const double delta = std::pow(10.0, logDelta(rng));
+    Pose pose1 = c.pose1;
+    pose1.position -= (c.distance + delta) * closest;
+
+    ASSERT_EQ(prismGjk(p1, pose1, p2, c.pose2).status, PrismGjkStatus::kTouching) << what;
+    const ClosestPoints sat = prismClosestPoints(hulls[c.prism1], pose1, hulls[c.prism2], c.pose2);
+    ASSERT_TRUE(sat.valid) << what;
+    EXPECT_LE(-sat.distance, delta + 1e-9) << what;
+    EXPECT_NEAR(sat.normal.norm(), 1.0, 1e-12) << what;
+    EXPECT_LT((sat.pointOn1 - sat.pointOn2 - sat.distance * sat.normal).norm(), 1e-9) << what;
+
+    const ClosestPoints swapped = prismSeparatingAxis(p2, c.pose2, p1, pose1);
+    ASSERT_TRUE(swapped.valid) << what;
+    EXPECT_NEAR(swapped.distance, sat.distance, 1e-9) << what;
+
+    for (const double eps : {kEps, -kEps}) {
+      Pose moved = pose1;
+      moved.position += (eps - sat.distance) * sat.normal;
+      const PrismGjkResult g = prismGjk(p1, moved, p2, c.pose2);
+      if (eps > 0) {
+        ASSERT_EQ(g.status, PrismGjkStatus::kSeparated) << what;
+        EXPECT_NEAR(g.points.distance, eps, 1e-8) << what;
+        worstTranslation = std::max(worstTranslation, std::abs(g.points.distance - eps));
+      } else {
+        EXPECT_EQ(g.status, PrismGjkStatus::kTouching) << what;
+      }
+    }
+
+    const ClosestPoints epa = closestPoints(hulls[c.prism1], pose1, hulls[c.prism2], c.pose2);
+    if (!epa.valid) {
+      ++bulletInvalid;
+      continue;
+    }
+    ++compared;
+    EXPECT_NEAR(sat.distance, epa.distance, 1e-6) << what;
+    EXPECT_LT((sat.normal - epa.normal).norm(), 1e-8) << what;
+    worstEpa = std::max(worstEpa, std::abs(sat.distance - epa.distance));
+    worstNormal = std::max(worstNormal, (sat.normal - epa.normal).norm());
+  }
+  EXPECT_GE(compared, 1900);
+  RecordProperty("worst_depth_difference_vs_epa_nm", scientific(worstEpa));
+  RecordProperty("worst_translation_error_nm", scientific(worstTranslation));
+  RecordProperty("worst_normal_difference_vs_epa", scientific(worstNormal));
+  RecordProperty("bullet_invalid", bulletInvalid);
 }
 
 // Facets in contact (distance exactly 0): below kPrismTouchDistance, so handed to Bullet,
