@@ -560,14 +560,22 @@ ClosestPoints prismClosestPoints(const ConvexHull& hull1, const Pose& pose1,
   const PrismGjkResult r = prismGjk(hull1.prism(), pose1, hull2.prism(), pose2, cache);
   if (r.status == PrismGjkStatus::kSeparated) return r.points;
   if (r.status == PrismGjkStatus::kTouching) {
-    // Touching or overlapping: the exact penetration depth from the separating axes, 4-5
-    // times cheaper than Bullet's EPA (docs/PERFORMANCE.md).
+    // Touching or overlapping: the exact penetration depth from the separating axes, about
+    // a third of Bullet's EPA's cost (docs/PERFORMANCE.md).
     const ClosestPoints sat = prismSeparatingAxis(hull1.prism(), pose1, hull2.prism(), pose2);
     if (sat.valid) return sat;
   }
   ClosestPoints c = closestPoints(hull1, pose1, hull2, pose2);  // Bullet GJK + EPA
   if (!c.valid) c = prismSeparatingAxis(hull1.prism(), pose1, hull2.prism(), pose2);
   return c;
+}
+
+ClosestPoints prismOverlapPoints(const ConvexHull& hull1, const Pose& pose1,
+                                 const ConvexHull& hull2, const Pose& pose2, PrismGjkCache* cache) {
+  if (cache != nullptr) cache->count = 0;  // what prismGjk leaves unless it separates them
+  const ClosestPoints sat = prismSeparatingAxis(hull1.prism(), pose1, hull2.prism(), pose2);
+  if (sat.valid) return sat;
+  return closestPoints(hull1, pose1, hull2, pose2);  // non-finite poses: Bullet refuses too
 }
 
 ClosestPoints prismClosestPoints(const Prism& prism1, const Pose& pose1, const Prism& prism2,

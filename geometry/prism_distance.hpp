@@ -81,6 +81,18 @@ ClosestPoints prismClosestPoints(const ConvexHull& hull1, const Pose& pose1,
 ClosestPoints prismSeparatingAxis(const Prism& prism1, const Pose& pose1, const Prism& prism2,
                                   const Pose& pose2);
 
+// What prismClosestPoints returns for a pair known to overlap (e.g. its last distance plus
+// what both bodies moved since is below zero, so that the prism GJK could only report
+// kTouching): the separating axes without the GJK's attempt, and the cache emptied as that
+// attempt would have left it. Bitwise the same answer and cache as prismClosestPoints for
+// overlapping prisms that the GJK reports touching; the rare ones it does not certify either
+// way (5 of 85,806 overlapping queries in 272 steps of the bench bed) went to Bullet's EPA
+// there and get the separating axes here. For prisms that are in fact apart, a lower bound on
+// their distance.
+ClosestPoints prismOverlapPoints(const ConvexHull& hull1, const Pose& pose1,
+                                 const ConvexHull& hull2, const Pose& pose2,
+                                 PrismGjkCache* cache = nullptr);
+
 // The same without prebuilt hulls: the (rare) fallback builds temporary Bullet hulls.
 ClosestPoints prismClosestPoints(const Prism& prism1, const Pose& pose1, const Prism& prism2,
                                  const Pose& pose2, PrismGjkCache* cache = nullptr);

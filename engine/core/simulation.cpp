@@ -399,6 +399,9 @@ void Simulation::computePairs() {
     if (withPatch) pairBlock_[k] = PairBlockInput{};
     const std::size_t i = static_cast<std::size_t>(rec.body1);
     const std::size_t j = static_cast<std::size_t>(rec.body2);
+    // No point of either body has moved by more than its travel since the last exact distance,
+    // so the distance now lies within that distance +- both travels.
+    bool overlapping = false;
     if (rec.known) {
       const double moved = (travel[i] - rec.travel1) + (travel[j] - rec.travel2);
       const double bound = rec.distance - moved;
@@ -406,6 +409,7 @@ void Simulation::computePairs() {
         out.distanceBound = bound;  // certainly beyond the cut-off: no narrow phase
         continue;
       }
+      overlapping = rec.distance + moved < 0;  // the prism GJK could only say "touching"
     }
     const PlateletTemplate& t1 = library_[config_.templateIds[i]];
     const PlateletTemplate& t2 = library_[config_.templateIds[j]];
@@ -416,7 +420,8 @@ void Simulation::computePairs() {
     const Vec3 image2 = imageShift(pose1.position, pose2.position);
     pose2.position += image2;
     const geometry::ClosestPoints closest =
-        geometry::prismClosestPoints(*t1.hull, pose1, *t2.hull, pose2, &rec.gjk);
+        overlapping ? geometry::prismOverlapPoints(*t1.hull, pose1, *t2.hull, pose2, &rec.gjk)
+                    : geometry::prismClosestPoints(*t1.hull, pose1, *t2.hull, pose2, &rec.gjk);
     if (!closest.valid) {
       out.failed = true;
       anyFailed = true;

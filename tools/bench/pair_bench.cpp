@@ -3,8 +3,11 @@
 //
 // The pairs are two of the paper's templates (octagons of 0.64 um^2, 40 nm thick) at the
 // DEM's Table 1 medium: a near face-to-face pair (theta = 3 deg, d_n = 2 nm), an exactly
-// parallel one (d_n = 1.5 nm), an edge-to-face one (theta = 80 deg, cuboid scheme) and a
-// contact pair (parallel, d_n = 0.5 nm < d_m: the contact region and the normal force).
+// parallel one (d_n = 1.5 nm), an edge-to-face one (theta = 80 deg, cuboid scheme), a
+// contact pair (parallel, d_n = 0.5 nm < d_m: the contact region and the normal force) and an
+// overlapping contact pair (parallel, 5 nm deep, d_n = -5 nm: the penetration depth from the
+// separating axes, as for a face-to-face van der Waals bond of ~3 µN at K_n = 600 N/m, the
+// kind that is a third of the loaded paper bed's evaluated pairs).
 #include <benchmark/benchmark.h>
 
 #include "engine/pair_sweep.hpp"
@@ -38,15 +41,21 @@ struct Scene {
 };
 
 Scene& scene(int which) {
-  static Scene nearPair(3.0, 2.0), parallel(0.0, 1.5), edgeToFace(80.0, 2.0), contact(0.0, 0.5);
-  return which == 0 ? nearPair : which == 1 ? parallel : which == 2 ? edgeToFace : contact;
+  static Scene nearPair(3.0, 2.0), parallel(0.0, 1.5), edgeToFace(80.0, 2.0), contact(0.0, 0.5),
+      overlap(0.0, -5.0);
+  return which == 0   ? nearPair
+         : which == 1 ? parallel
+         : which == 2 ? edgeToFace
+         : which == 3 ? contact
+                      : overlap;
 }
 
 void setLabel(benchmark::State& state, int which) {
   state.SetLabel(which == 0   ? "theta 3 deg, 2 nm"
                  : which == 1 ? "parallel, 1.5 nm"
                  : which == 2 ? "theta 80 deg, 2 nm"
-                              : "parallel, 0.5 nm (contact)");
+                 : which == 3 ? "parallel, 0.5 nm (contact)"
+                              : "parallel, 5 nm deep (overlapping contact)");
 }
 
 void BM_FullPairEvaluation(benchmark::State& state) {
@@ -63,7 +72,9 @@ void BM_FullPairEvaluation(benchmark::State& state) {
   setLabel(state, static_cast<int>(state.range(0)));
   state.counters["bands"] = static_cast<double>(state.range(1) == 0 ? 0 : 8);
 }
-BENCHMARK(BM_FullPairEvaluation)->ArgsProduct({{0, 1, 2, 3}, {0, 1}})->ArgNames({"pair", "bands8"});
+BENCHMARK(BM_FullPairEvaluation)
+    ->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1}})
+    ->ArgNames({"pair", "bands8"});
 
 // As in a time step of the engine: the pair's history keeps the previous step's closest
 // features (PrismGjkCache), so the distance query is warm-started.
@@ -82,8 +93,27 @@ void BM_FullPairEvaluationWarm(benchmark::State& state) {
   setLabel(state, static_cast<int>(state.range(0)));
 }
 BENCHMARK(BM_FullPairEvaluationWarm)
-    ->ArgsProduct({{0, 1, 2, 3}, {0, 1}})
+    ->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1}})
     ->ArgNames({"pair", "bands8"});
+
+// The overlapping pair's depth alone: the separating axes (what prismClosestPoints uses) and
+// Bullet's GJK/EPA (what it used before 2026-12-25).
+void BM_OverlapSeparatingAxis(benchmark::State& state) {
+  Scene& s = scene(4);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(geometry::prismSeparatingAxis(s.p1, s.pose1, s.p2, s.pose2));
+  }
+  setLabel(state, 4);
+}
+BENCHMARK(BM_OverlapSeparatingAxis);
+
+void BM_OverlapBulletEpa(benchmark::State& state) {
+  Scene& s = scene(4);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(geometry::closestPoints(s.h1, s.pose1, s.h2, s.pose2));
+  setLabel(state, 4);
+}
+BENCHMARK(BM_OverlapBulletEpa);
 
 void BM_FullPairEvaluationBulletGjk(benchmark::State& state) {
   Scene& s = scene(static_cast<int>(state.range(0)));

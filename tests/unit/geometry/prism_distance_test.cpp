@@ -224,7 +224,9 @@ TEST(PrismDistance, OverlapGivesThePenetrationDepth) {
 //   does the normal;
 // - it is a translation that separates: prism 1 moved by depth + eps along the normal is
 //   exactly eps from prism 2 (the prism GJK, certified), moved by depth - eps it overlaps;
-// - pointOn1 - pointOn2 = distance * normal, and the points are swapped with the bodies.
+// - pointOn1 - pointOn2 = distance * normal, and the points are swapped with the bodies;
+// - prismOverlapPoints (for pairs known to overlap) gives the same bits and empties the cache
+//   as the prism GJK's failed attempt does.
 TEST(PrismDistance, SeparatingAxesGiveEpaPenetrationDepths) {
   const std::vector<Prism> prisms = templateSet();
   std::vector<ConvexHull> hulls;
@@ -246,8 +248,22 @@ TEST(PrismDistance, SeparatingAxesGiveEpaPenetrationDepths) {
     pose1.position -= (c.distance + delta) * closest;
 
     ASSERT_EQ(prismGjk(p1, pose1, p2, c.pose2).status, PrismGjkStatus::kTouching) << what;
-    const ClosestPoints sat = prismClosestPoints(hulls[c.prism1], pose1, hulls[c.prism2], c.pose2);
+    // A cache warm from the separated pose, as in a pair that has just come into overlap.
+    PrismGjkCache warm;
+    ASSERT_EQ(prismGjk(p1, c.pose1, p2, c.pose2, &warm).status, PrismGjkStatus::kSeparated);
+    PrismGjkCache viaGjk = warm, skipped = warm;
+    const ClosestPoints sat =
+        prismClosestPoints(hulls[c.prism1], pose1, hulls[c.prism2], c.pose2, &viaGjk);
     ASSERT_TRUE(sat.valid) << what;
+    // Known to overlap: the same answer and cache without the GJK's attempt, bit for bit.
+    const ClosestPoints known =
+        prismOverlapPoints(hulls[c.prism1], pose1, hulls[c.prism2], c.pose2, &skipped);
+    EXPECT_EQ(known.distance, sat.distance) << what;
+    EXPECT_EQ(known.normal, sat.normal) << what;
+    EXPECT_EQ(known.pointOn1, sat.pointOn1) << what;
+    EXPECT_EQ(known.pointOn2, sat.pointOn2) << what;
+    EXPECT_EQ(skipped.count, 0) << what;
+    EXPECT_EQ(viaGjk.count, 0) << what;
     EXPECT_LE(-sat.distance, delta + 1e-9) << what;
     EXPECT_NEAR(sat.normal.norm(), 1.0, 1e-12) << what;
     EXPECT_LT((sat.pointOn1 - sat.pointOn2 - sat.distance * sat.normal).norm(), 1e-9) << what;
