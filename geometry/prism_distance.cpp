@@ -555,42 +555,50 @@ ClosestPoints prismSeparatingAxis(const Prism& prism1, const Pose& pose1, const 
   return out;
 }
 
+namespace {
+
+// The answer for a pair the prism GJK did not separate (`status`): the separating axes for
+// touching or overlapping prisms, Bullet's GJK/EPA (`bullet()`) if the GJK did not certify
+// or the axes cannot answer (non-finite poses), and the axes again if Bullet fails too.
+template <class Bullet>
+ClosestPoints unseparatedPoints(PrismGjkStatus status, const Prism& prism1, const Pose& pose1,
+                                const Prism& prism2, const Pose& pose2, Bullet&& bullet) {
+  if (status == PrismGjkStatus::kTouching) {
+    // The exact penetration depth, about a third of Bullet's EPA's cost (docs/PERFORMANCE.md).
+    const ClosestPoints sat = prismSeparatingAxis(prism1, pose1, prism2, pose2);
+    if (sat.valid) return sat;
+  }
+  ClosestPoints c = bullet();
+  if (!c.valid) c = prismSeparatingAxis(prism1, pose1, prism2, pose2);
+  return c;
+}
+
+}  // namespace
+
 ClosestPoints prismClosestPoints(const ConvexHull& hull1, const Pose& pose1,
                                  const ConvexHull& hull2, const Pose& pose2, PrismGjkCache* cache) {
   const PrismGjkResult r = prismGjk(hull1.prism(), pose1, hull2.prism(), pose2, cache);
   if (r.status == PrismGjkStatus::kSeparated) return r.points;
-  if (r.status == PrismGjkStatus::kTouching) {
-    // Touching or overlapping: the exact penetration depth from the separating axes, about
-    // a third of Bullet's EPA's cost (docs/PERFORMANCE.md).
-    const ClosestPoints sat = prismSeparatingAxis(hull1.prism(), pose1, hull2.prism(), pose2);
-    if (sat.valid) return sat;
-  }
-  ClosestPoints c = closestPoints(hull1, pose1, hull2, pose2);  // Bullet GJK + EPA
-  if (!c.valid) c = prismSeparatingAxis(hull1.prism(), pose1, hull2.prism(), pose2);
-  return c;
+  return unseparatedPoints(r.status, hull1.prism(), pose1, hull2.prism(), pose2,
+                           [&] { return closestPoints(hull1, pose1, hull2, pose2); });
 }
 
 ClosestPoints prismOverlapPoints(const ConvexHull& hull1, const Pose& pose1,
                                  const ConvexHull& hull2, const Pose& pose2, PrismGjkCache* cache) {
   if (cache != nullptr) cache->count = 0;  // what prismGjk leaves unless it separates them
-  const ClosestPoints sat = prismSeparatingAxis(hull1.prism(), pose1, hull2.prism(), pose2);
-  if (sat.valid) return sat;
-  return closestPoints(hull1, pose1, hull2, pose2);  // non-finite poses: Bullet refuses too
+  return unseparatedPoints(PrismGjkStatus::kTouching, hull1.prism(), pose1, hull2.prism(), pose2,
+                           [&] { return closestPoints(hull1, pose1, hull2, pose2); });
 }
 
 ClosestPoints prismClosestPoints(const Prism& prism1, const Pose& pose1, const Prism& prism2,
                                  const Pose& pose2, PrismGjkCache* cache) {
   const PrismGjkResult r = prismGjk(prism1, pose1, prism2, pose2, cache);
   if (r.status == PrismGjkStatus::kSeparated) return r.points;
-  if (r.status == PrismGjkStatus::kTouching) {
-    const ClosestPoints sat = prismSeparatingAxis(prism1, pose1, prism2, pose2);
-    if (sat.valid) return sat;
-  }
-  const ConvexHull hull1(prism1);
-  const ConvexHull hull2(prism2);
-  ClosestPoints c = closestPoints(hull1, pose1, hull2, pose2);
-  if (!c.valid) c = prismSeparatingAxis(prism1, pose1, prism2, pose2);
-  return c;
+  return unseparatedPoints(r.status, prism1, pose1, prism2, pose2, [&] {
+    const ConvexHull hull1(prism1);
+    const ConvexHull hull2(prism2);
+    return closestPoints(hull1, pose1, hull2, pose2);
+  });
 }
 
 }  // namespace claydem::geometry

@@ -25,6 +25,17 @@
 namespace claydem {
 namespace {
 
+// The benchmark's pairs, by index (the `pair` argument): theta [deg], gap d_n [nm], label.
+struct PairCase {
+  double thetaDeg, gap;
+  const char* label;
+};
+constexpr PairCase kPairs[] = {{3.0, 2.0, "theta 3 deg, 2 nm"},
+                               {0.0, 1.5, "parallel, 1.5 nm"},
+                               {80.0, 2.0, "theta 80 deg, 2 nm"},
+                               {0.0, 0.5, "parallel, 0.5 nm (contact)"},
+                               {0.0, -5.0, "parallel, 5 nm deep (overlapping contact)"}};
+
 struct Scene {
   std::vector<geometry::Prism> templates = geometry::paperTemplates();
   const geometry::Prism& p1 = templates[3];
@@ -34,29 +45,19 @@ struct Scene {
   physics::Medium medium{physics::MediumParams::paperTable1(0.16)};
   Pose pose1, pose2;
 
-  Scene(double thetaDeg, double gap) {
-    pose1 = engine::platelet1Pose(p1, thetaDeg * units::kDegree, 0.3, Vec2(60, -40), gap);
+  explicit Scene(const PairCase& c) {
+    pose1 = engine::platelet1Pose(p1, c.thetaDeg * units::kDegree, 0.3, Vec2(60, -40), c.gap);
     pose2 = engine::platelet2Pose(p2);
   }
 };
 
 Scene& scene(int which) {
-  static Scene nearPair(3.0, 2.0), parallel(0.0, 1.5), edgeToFace(80.0, 2.0), contact(0.0, 0.5),
-      overlap(0.0, -5.0);
-  return which == 0   ? nearPair
-         : which == 1 ? parallel
-         : which == 2 ? edgeToFace
-         : which == 3 ? contact
-                      : overlap;
+  static Scene scenes[] = {Scene(kPairs[0]), Scene(kPairs[1]), Scene(kPairs[2]), Scene(kPairs[3]),
+                           Scene(kPairs[4])};
+  return scenes[which];
 }
 
-void setLabel(benchmark::State& state, int which) {
-  state.SetLabel(which == 0   ? "theta 3 deg, 2 nm"
-                 : which == 1 ? "parallel, 1.5 nm"
-                 : which == 2 ? "theta 80 deg, 2 nm"
-                 : which == 3 ? "parallel, 0.5 nm (contact)"
-                              : "parallel, 5 nm deep (overlapping contact)");
-}
+void setLabel(benchmark::State& state, int which) { state.SetLabel(kPairs[which].label); }
 
 void BM_FullPairEvaluation(benchmark::State& state) {
   Scene& s = scene(static_cast<int>(state.range(0)));

@@ -147,9 +147,8 @@ def engine_section(rows, title="Engine step (settled assemblies)", description=N
                    f"paper Table 1 at 0.16 mol/L), tiled laterally {tiling} for larger "
                    "N; 30 warm-up steps, then every run (each thread count, each repetition) "
                    "restores the state saved after them and times the same fixed number of "
-                   "steps: 240 at 500 platelets, 60 at 2,000, 15 at 8,000, 3 from 32,000 on "
-                   "(`stepsTimed` in tools/bench/engine_bench.cpp). Not pinned: the thread "
-                   "count is set per case "
+                   "steps per size (`stepsTimed` in tools/bench/engine_bench.cpp). Not pinned: "
+                   "the thread count is set per case "
                    "(`omp_set_num_threads`)"
                    + (f", `OMP_WAIT_POLICY={os.environ['CLAYDEM_ENGINE_WAIT_POLICY']}`"
                       if os.environ.get("CLAYDEM_ENGINE_WAIT_POLICY") else "")
