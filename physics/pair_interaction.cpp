@@ -25,6 +25,16 @@ const char* toString(Integration integration) {
   return "?";
 }
 
+const char* toString(ColloidForces forces) {
+  switch (forces) {
+    case ColloidForces::Printed:
+      return "printed";
+    case ColloidForces::EnergyGradient:
+      return "energy_gradient";
+  }
+  return "?";
+}
+
 const char* toString(ContactPoint point) {
   switch (point) {
     case ContactPoint::Region:
@@ -102,12 +112,149 @@ struct PairCore {
   Mat3 colloidSpread = Mat3::Zero();
 };
 
+enum class VdwScheme { None, MidPlane, Cuboid };
+
+// Which colloidal parts act on a pair and the SPEC 7 shifts, decided at the pair's pose. The
+// energy gradient differentiates the energy of exactly these parts with these shifts, so a
+// perturbation never switches a scheme (the 2-3x jump at the switch angle, SPEC 6) or a shift.
+struct ColloidScheme {
+  bool doubleLayer = false;
+  VdwScheme vanDerWaals = VdwScheme::None;
+  SlabPlane slab;                          // the cuboid's slab 2' (SPEC 6)
+  Parallelepiped cuboid;                   // at the pair's pose
+  double facetShift = 0, cuboidShift = 0;  // [nm]
+};
+
+// `shift` = max(0, d_m - d_n); `smallAngleMin` the smallest facet-plane separation over I.
+ColloidScheme colloidScheme(const geometry::PairFrame& frame, const geometry::ChordPieces& pieces,
+                            const geometry::Prism& prism1, const Pose& pose1,
+                            const geometry::Prism& prism2, const Vec3& c2,
+                            const InteractionParams& params, double shift, double smallAngleMin) {
+  ColloidScheme scheme;
+  // For separated solids every facet-plane separation over I (along z) and every distance of
+  // platelet 1's vertices from platelet 2's plane is at least d_n, so the SPEC 7 shift keeps
+  // them >= d_m. When the solids overlap, or platelet 1 dips below platelet 2's (infinite)
+  // plane beside its edge, some separations are smaller than d_n; the shift is then raised so
+  // that the smallest separation used is d_m, which keeps the colloidal forces at their
+  // contact values instead of diverging like h^-3 (docs/physics.md, "Overlap").
+  scheme.facetShift = !frame.overlap.empty() && std::isfinite(smallAngleMin)
+                          ? std::max(shift, params.mechanicalGap - smallAngleMin)
+                          : shift;
+  scheme.doubleLayer = !skipDoubleLayer(params, frame.theta) && pieces.size > 0;
+  if (skipVanDerWaals(params, frame.theta)) return scheme;
+  if (above(frame.theta, params.vdwSwitchAngle)) {
+    // SPEC 6: z = n2 pointing from platelet 2 to platelet 1; slab 2' under the facet of
+    // platelet 2 that faces platelet 1.
+    scheme.vanDerWaals = VdwScheme::Cuboid;
+    scheme.slab.normal = frame.n2.dot(pose1.position - c2) >= 0 ? frame.n2 : Vec3(-frame.n2);
+    scheme.slab.offset = scheme.slab.normal.dot(c2) + 0.5 * prism2.thickness();
+    scheme.slab.thickness = prism2.thickness();
+    // The cuboid's corner E is platelet 1's vertex nearest to the plane (SPEC 6).
+    scheme.cuboid = edgeToFaceCuboid(prism1, pose1, scheme.slab);
+    scheme.cuboidShift =
+        std::max(shift, params.mechanicalGap - scheme.slab.distance(scheme.cuboid.corner));
+  } else if (pieces.size > 0) {
+    scheme.vanDerWaals = VdwScheme::MidPlane;
+  }
+  return scheme;
+}
+
+struct ColloidEnergy {
+  double doubleLayer = 0, vanDerWaals = 0;  // [pN nm = zJ]
+};
+
+// The energies of the scheme's parts with platelet 1 at `pose1` (docs/physics.md, "Forces
+// from the energy"). The cuboid's slab moves with platelet 2, which does not move here.
+ColloidEnergy colloidEnergy(const geometry::Prism& prism1, const Pose& pose1,
+                            const PlacedPrism& platelet2, const Medium& medium,
+                            const ColloidScheme& scheme) {
+  const geometry::Prism& prism2 = *platelet2.prism;
+  ColloidEnergy e;
+  const geometry::PairFrame frame =
+      geometry::computePairFrame(prism1, pose1, prism2, platelet2.pose);
+  const geometry::ChordPieces pieces = geometry::chordPieces(frame.overlap);
+  if (scheme.doubleLayer)
+    e.doubleLayer = doubleLayerEnergy(frame, pieces, DoubleLayerLadder(medium), scheme.facetShift);
+  const VanDerWaalsSlabLadder ladder(medium.params().hamaker, prism2.thickness());
+  if (scheme.vanDerWaals == VdwScheme::Cuboid) {
+    const Parallelepiped cuboid = edgeToFaceCuboid(prism1, pose1, scheme.slab);
+    const double fraction = cuboidFootprintFraction(cuboid, prism2, platelet2.pose);
+    if (fraction > 0)
+      e.vanDerWaals =
+          fraction * parallelepipedEnergy(cuboid, scheme.slab, ladder, scheme.cuboidShift);
+  } else if (scheme.vanDerWaals == VdwScheme::MidPlane) {
+    e.vanDerWaals =
+        vanDerWaalsMidPlaneEnergy(frame, pieces, ladder, prism1.thickness(), scheme.facetShift);
+  }
+  return e;
+}
+
+struct ColloidWrenches {
+  Wrench doubleLayer, vanDerWaals;  // on platelet 1, moments about its centroid
+};
+
+// The derivative of E along one rigid motion from the energies at -step, 0 and +step: the
+// central difference. The energy of a fixed scheme is continuous (I, the cuboid and its
+// footprint change continuously with the pose), with kinks where I gains or loses a vertex,
+// across which the central difference is the mean of the one-sided slopes. Should a step still
+// straddle a jump (the facing facets chosen afresh, a separation floored), the second
+// difference, ~(kappa step)^2 E ~ 1e-8 E where E is smooth, exceeds 1e-3 E, and the smaller
+// one-sided slope is kept instead of a spike of jump / step.
+double slopeAlong(double minus, double centre, double plus, double step) {
+  const double forward = (plus - centre) / step, backward = (centre - minus) / step;
+  const double scale = std::max({std::abs(minus), std::abs(centre), std::abs(plus)});
+  if (std::abs(plus - 2.0 * centre + minus) <= 1e-3 * scale) return 0.5 * (forward + backward);
+  return std::abs(forward) < std::abs(backward) ? forward : backward;
+}
+
+// Translation step [nm]: the double layer's tabulated tails carry ~1e-11 relative errors, so
+// the gradient errs by ~1e-11 E / step ~ 1e-7 of the force (E ~ F / kappa), and the central
+// difference by ~(kappa step)^2 / 6 ~ 1e-9. Turns move no point by more than this step.
+constexpr double kEnergyStep = 1e-4;
+
+// Minus the gradient of the scheme's energies over platelet 1's translations and its turns
+// about its centroid, by central differences: 13 energy evaluations per pair.
+ColloidWrenches energyGradient(const PlacedPrism& platelet1, const PlacedPrism& platelet2,
+                               const Medium& medium, const ColloidScheme& scheme) {
+  const geometry::Prism& prism1 = *platelet1.prism;
+  const Pose& pose = platelet1.pose;
+  const double turn = kEnergyStep / prism1.boundingRadius();  // [rad]
+  const ColloidEnergy e0 = colloidEnergy(prism1, pose, platelet2, medium, scheme);
+  ColloidWrenches out;
+  out.doubleLayer = zeroWrench(pose.position);
+  out.vanDerWaals = zeroWrench(pose.position);
+  for (int k = 0; k < 6; ++k) {
+    const Vec3 axis = Vec3::Unit(k % 3);
+    Pose plus = pose, minus = pose;
+    double step = kEnergyStep;
+    if (k < 3) {
+      plus.position += kEnergyStep * axis;
+      minus.position -= kEnergyStep * axis;
+    } else {
+      step = turn;
+      plus.orientation = (Quat(Eigen::AngleAxisd(turn, axis)) * pose.orientation).normalized();
+      minus.orientation = (Quat(Eigen::AngleAxisd(-turn, axis)) * pose.orientation).normalized();
+    }
+    const ColloidEnergy ep = colloidEnergy(prism1, plus, platelet2, medium, scheme);
+    const ColloidEnergy em = colloidEnergy(prism1, minus, platelet2, medium, scheme);
+    const double dl = -slopeAlong(em.doubleLayer, e0.doubleLayer, ep.doubleLayer, step);
+    const double vdw = -slopeAlong(em.vanDerWaals, e0.vanDerWaals, ep.vanDerWaals, step);
+    if (k < 3) {
+      out.doubleLayer.force[k] = dl;
+      out.vanDerWaals.force[k] = vdw;
+    } else {
+      out.doubleLayer.moment[k - 3] = dl;
+      out.vanDerWaals.moment[k - 3] = vdw;
+    }
+  }
+  return out;
+}
+
 PairCore evaluateCore(const PlacedPrism& platelet1, const PlacedPrism& platelet2,
                       const geometry::ClosestPoints& closest, const Medium& medium,
                       const InteractionParams& params, bool withPatch) {
   const geometry::Prism& prism1 = *platelet1.prism;
   const geometry::Prism& prism2 = *platelet2.prism;
-  const Vec3& c1 = platelet1.pose.position;
   const Vec3& c2 = platelet2.pose.position;
 
   PairCore core;
@@ -131,14 +278,8 @@ PairCore evaluateCore(const PlacedPrism& platelet1, const PlacedPrism& platelet2
     core.colloidSpread = axes * m.covariance * axes.transpose();
   }
 
-  // SPEC 7: below d_m the colloidal forces keep their values at d_n = d_m.
-  double shift = std::max(0.0, params.mechanicalGap - closest.distance);
-  // For separated solids every facet-plane separation over I (along z) and every distance of
-  // platelet 1's vertices from platelet 2's plane is at least d_n, so the SPEC 7 shift keeps
-  // them >= d_m. When the solids overlap, or platelet 1 dips below platelet 2's (infinite)
-  // plane beside its edge, some separations are smaller than d_n; the shift is then raised so
-  // that the smallest separation used is d_m, which keeps the colloidal forces at their
-  // contact values instead of diverging like h^-3 (docs/physics.md, "Overlap").
+  // SPEC 7: below d_m the colloidal forces keep their values at d_n = d_m (colloidScheme).
+  const double shift = std::max(0.0, params.mechanicalGap - closest.distance);
   const double smallAngleMin = [&] {
     double m = std::numeric_limits<double>::infinity();
     for (int k = 0; k < frame.overlap.size; ++k) m = std::min(m, frame.gapAt(frame.overlap[k].x()));
@@ -150,41 +291,36 @@ PairCore evaluateCore(const PlacedPrism& platelet1, const PlacedPrism& platelet2
   out.vdwCuboid = above(frame.theta, params.vdwSwitchAngle);
   if (params.dlvoScale > 0 && closest.distance <= params.cutoff) {
     const geometry::ChordPieces pieces = geometry::chordPieces(frame.overlap);
-    const bool exact = params.integration == Integration::Exact;
-    const double facetShift = !frame.overlap.empty() && std::isfinite(smallAngleMin)
-                                  ? std::max(shift, params.mechanicalGap - smallAngleMin)
-                                  : shift;
-    if (!skipDoubleLayer(params, frame.theta) && pieces.size > 0) {
-      const DoubleLayerLadder ladder(medium);
-      out.doubleLayer = exact ? doubleLayerExact(frame, pieces, ladder, facetShift)
-                              : doubleLayerBands(frame, pieces, params.bands, ladder, facetShift);
-    }
-    if (!skipVanDerWaals(params, frame.theta)) {
+    const ColloidScheme scheme = colloidScheme(frame, pieces, prism1, platelet1.pose, prism2, c2,
+                                               params, shift, smallAngleMin);
+    if (params.colloidForces == ColloidForces::EnergyGradient) {
+      const ColloidWrenches w = energyGradient(platelet1, platelet2, medium, scheme);
+      out.doubleLayer = w.doubleLayer;
+      out.vanDerWaals = w.vanDerWaals;
+    } else {
+      const bool exact = params.integration == Integration::Exact;
+      if (scheme.doubleLayer) {
+        const DoubleLayerLadder ladder(medium);
+        out.doubleLayer =
+            exact ? doubleLayerExact(frame, pieces, ladder, scheme.facetShift)
+                  : doubleLayerBands(frame, pieces, params.bands, ladder, scheme.facetShift);
+      }
       const VanDerWaalsSlabLadder ladder(medium.params().hamaker, prism2.thickness());
-      if (above(frame.theta, params.vdwSwitchAngle)) {
-        // SPEC 6: z = n2 pointing from platelet 2 to platelet 1; slab 2' under the facet of
-        // platelet 2 that faces platelet 1.
-        SlabPlane plane;
-        plane.normal = frame.n2.dot(c1 - c2) >= 0 ? frame.n2 : Vec3(-frame.n2);
-        plane.offset = plane.normal.dot(c2) + 0.5 * prism2.thickness();
-        plane.thickness = prism2.thickness();
+      if (scheme.vanDerWaals == VdwScheme::Cuboid) {
         // Only the part of the cuboid over platelet 2's facet is attracted by it
         // (docs/physics.md, "Cuboid footprint"); SPEC 6's slab is infinite.
-        const Parallelepiped cuboid = edgeToFaceCuboid(prism1, platelet1.pose, plane);
-        // The cuboid's corner E is platelet 1's vertex nearest to the plane (SPEC 6).
-        const double lowest = plane.distance(cuboid.corner);
-        const double cuboidShift = std::max(shift, params.mechanicalGap - lowest);
-        const double fraction = cuboidFootprintFraction(cuboid, prism2, platelet2.pose);
+        const double fraction = cuboidFootprintFraction(scheme.cuboid, prism2, platelet2.pose);
         if (fraction > 0) {
-          out.vanDerWaals = parallelepipedAttraction(cuboid, plane, ladder, cuboidShift);
+          out.vanDerWaals =
+              parallelepipedAttraction(scheme.cuboid, scheme.slab, ladder, scheme.cuboidShift);
           out.vanDerWaals.force *= fraction;
           out.vanDerWaals.moment *= fraction;
         }
-      } else if (pieces.size > 0) {
+      } else if (scheme.vanDerWaals == VdwScheme::MidPlane) {
         out.vanDerWaals =
-            exact ? vanDerWaalsExact(frame, pieces, ladder, prism1.thickness(), facetShift)
+            exact ? vanDerWaalsExact(frame, pieces, ladder, prism1.thickness(), scheme.facetShift)
                   : vanDerWaalsBands(frame, pieces, params.bands, ladder, prism1.thickness(),
-                                     facetShift);
+                                     scheme.facetShift);
       }
     }
     if (params.dlvoScale != 1.0) {

@@ -28,6 +28,18 @@ enum class ContactPoint {
 };
 const char* toString(ContactPoint point);
 
+// How the colloidal forces follow from the laws (docs/physics.md, "Forces from the energy").
+enum class ColloidForces {
+  Printed,         // SPEC 4-6 as written (default): the double-layer pressure along the
+                   // mid-plane normal, van der Waals along -n2, each over I or the cuboid
+  EnergyGradient,  // a study option: minus the gradient, over platelet 1's six rigid
+                   // motions, of the energy of the same parts (Derjaguin's for the double
+                   // layer, Hamaker's for van der Waals). It equals Printed along the shift
+                   // of SPEC 7 and adds what sliding and turning do to I and h: a field with
+                   // a potential, which the printed one has not (docs/engine.md)
+};
+const char* toString(ColloidForces forces);
+
 enum class Integration {
   Exact,  // the N_x -> infinity limit of the band scheme, closed forms per piece (default)
   Bands,  // the paper's N_x equal bands (paper Eq. 1, 9)
@@ -51,6 +63,7 @@ struct InteractionParams {
   // paper"), never a physical default. 0 switches both off: a mechanical-only bed, whose pairs
   // within the cut-off are still evaluated for their distance but carry no colloidal force.
   double dlvoScale = 1.0;
+  ColloidForces colloidForces = ColloidForces::Printed;  // EnergyGradient: exact integration only
   // Mechanical contact: K_n from the modulus (or given directly), SPEC 8.
   double contactModulus = 10.0;   // E [MPa] (Table 1: 10 MPa)
   double normalStiffness = 0;     // K_n [pN/nm]; > 0 overrides the modulus (Fig. 9: 60 N/m)

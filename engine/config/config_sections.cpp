@@ -29,6 +29,8 @@ constexpr physics::Integration kIntegrations[] = {physics::Integration::Exact,
 constexpr physics::ContactRadius kContactRadii[] = {physics::ContactRadius::EqualVolumeSphere,
                                                     physics::ContactRadius::HalfThickness,
                                                     physics::ContactRadius::EqualAreaDisc};
+constexpr physics::ColloidForces kColloidForces[] = {physics::ColloidForces::Printed,
+                                                     physics::ColloidForces::EnergyGradient};
 constexpr physics::ContactPoint kContactPoints[] = {physics::ContactPoint::Region,
                                                     physics::ContactPoint::ClosestPoints};
 
@@ -160,6 +162,9 @@ const KeyTable<InteractionParams>& interactionKeys() {
                      "below this θ the contact uses the mid-plane normal"),
       quantityKey<I>("dlvo_scale", &I::dlvoScale, kNumber, ranges::kNonNegative,
                      "multiplies the double-layer and van der Waals forces (a study knob)"),
+      enumKey<I>("colloid_forces", &I::colloidForces, kColloidForces,
+                 "printed (SPEC 4-6) or energy_gradient (a study option: minus the gradient of "
+                 "the same parts' energy)"),
       sectionKey<I>("contact", contactKeys(), "the mechanical contact (SPEC 8)"),
   };
   return table;
@@ -196,6 +201,13 @@ physics::InteractionParams readInteraction(const YAML::Node& node, const std::st
                                            Diagnostics& diagnostics) {
   InteractionParams params;
   readSection(interactionKeys(), node, path, params, diagnostics);
+  // The energies are the exact integrals over I: the band sums have no energy to differentiate.
+  if (params.colloidForces == physics::ColloidForces::EnergyGradient &&
+      params.integration == physics::Integration::Bands) {
+    diagnostics.add(findKey(node, "colloid_forces"), joinKeyPath(path, "colloid_forces"),
+                    "energy_gradient needs integration: exact (the energies are exact integrals "
+                    "over the overlap; bands have none)");
+  }
   return params;
 }
 

@@ -13,6 +13,7 @@
 //   skip_vdw_between: [10 deg, 80 deg]  (absent or `never`: never skip)
 //   parallel_tolerance: 0.5 deg
 //   dlvo_scale: 1                    (a study knob; 0: no double layer, no van der Waals)
+//   colloid_forces: printed | energy_gradient   (a study option)
 //   contact:
 //     modulus: 10 MPa   normal_stiffness: 60 N/m (overrides modulus)   stiffness_ratio: 2
 //     friction: 0.5     rolling_friction: 0.15

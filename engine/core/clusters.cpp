@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace claydem::engine {
@@ -24,6 +25,21 @@ void link(std::vector<int>& parent, int a, int b) {
   const int rb = findRoot(parent, b);
   if (ra < rb) parent[static_cast<std::size_t>(rb)] = ra;
   if (rb < ra) parent[static_cast<std::size_t>(ra)] = rb;
+}
+
+// How far a body may fall (along -z) before coming within d_m of another, as a clearance in
+// the sense of the floor's gap (fall room = clearance - d_m). The distance between two convex
+// bodies, as one translates along a line, is a convex function of the translation, so it lies
+// above its tangent: after a fall t it is at least gap - rate t, rate = n . z the rate at which
+// the fall closes it (n the unit normal from the other body towards the falling one). A
+// neighbour beside or above a falling body (rate <= 0) does not limit its fall at all; one
+// straight below limits it by the gap, as a floor does. Without the normal (only the bound is
+// known) every direction counts.
+double fallClearance(double gap, double rate, double mechanicalGap) {
+  if (std::isnan(rate)) return gap;
+  if (gap <= mechanicalGap) return gap;
+  if (rate <= 1e-6) return std::numeric_limits<double>::infinity();
+  return mechanicalGap + (gap - mechanicalGap) / std::min(rate, 1.0);
 }
 
 }  // namespace
@@ -113,8 +129,11 @@ void fallFloatingClusters(const Clusters& clusters, const ClusterFallInput& in,
     const std::size_t rb = static_cast<std::size_t>(clusters.root[b]);
     if (ra == rb) continue;
     const double gap = in.results[k].distanceBound - in.stepLength[a] - in.stepLength[b];
-    if (!clusters.carried[ra]) clearance[ra] = std::min(clearance[ra], gap);
-    if (!clusters.carried[rb]) clearance[rb] = std::min(clearance[rb], gap);
+    const double nz = in.results[k].normalZ;
+    if (!clusters.carried[ra])
+      clearance[ra] = std::min(clearance[ra], fallClearance(gap, nz, in.mechanicalGap));
+    if (!clusters.carried[rb])
+      clearance[rb] = std::min(clearance[rb], fallClearance(gap, -nz, in.mechanicalGap));
     // A contact with a platelet of another cluster is as stiff as the pair's contact.
     const double kn = in.library.pairContact(in.templateIds[a], in.templateIds[b]).normalStiffness;
     if (!clusters.carried[ra]) stiffness[ra] = std::min(stiffness[ra], kn);
@@ -128,6 +147,23 @@ void fallFloatingClusters(const Clusters& clusters, const ClusterFallInput& in,
     const double room =
         0.5 * std::max(clearance[r] - in.mechanicalGap, 0.0) + clusters.weight[r] / stiffness[r];
     fall[r] = std::clamp(std::min(room, in.freeStep - stepped[r]), 0.0, in.freeStep);
+  }
+  // A lone floating platelet feels nothing but its weight, and its fall is its motion: a
+  // velocity left over from the relaxation cannot be damped (local damping scales with |F|) and
+  // is removed, with its spin. Measured on the quick scenario before: lone platelets within
+  // reach of a neighbour they did not interact with, made heavy by the contact about to form,
+  // coasted at a constant velocity for 15,000 steps, some upwards against their weight, and
+  // hovered above the floor while the fall kept halving their clearance. In a cluster of
+  // several the velocities are the relaxation's motions inside it and are kept (removing the
+  // cluster's mean velocity gave the platelet under a tipping one an upward velocity, and the
+  // pair of SimulationWeight's rim case never settled).
+  std::vector<int> members(n, 0);
+  for (std::size_t i = 0; i < n; ++i) ++members[static_cast<std::size_t>(clusters.root[i])];
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t r = static_cast<std::size_t>(clusters.root[i]);
+    if (clusters.carried[r] || members[r] != 1) continue;
+    motion.velocity[i].setZero();
+    motion.angularVelocity[i].setZero();
   }
   for (std::size_t i = 0; i < n; ++i) {
     const double dz = fall[static_cast<std::size_t>(clusters.root[i])];

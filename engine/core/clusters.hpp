@@ -79,11 +79,15 @@ struct ClusterFallInput {
 
 // Moves every floating cluster down (along -z) as a rigid body, after the relaxation's step:
 // by 0.5 max(c - d_m, 0) + W / K_n, at most the free step, where c is the cluster's
-// clearance (the least of its pairs' d_n to platelets of other clusters and of its platelets'
-// gaps to the floor, each less what the step just taken moved its two ends) and W / K_n the
-// overlap at which a contact carries the cluster's weight W. The positions, the last
-// displacements (so that the contact springs see the move), the travel counters and the
-// step lengths get the fall.
+// clearance (the least of its platelets' gaps to the floor and of what its pairs to platelets
+// of other clusters allow, each less what the step just taken moved its two ends) and W / K_n
+// the overlap at which a contact carries the cluster's weight W. A pair whose distance d was
+// computed this step allows a fall of (d - d_m) / n_z (n the unit normal from the other
+// platelet towards the falling one: the distance stays above its tangent as one convex body
+// translates past another), without limit when n_z <= 0, a neighbour beside or above it. The
+// positions, the last displacements (so that the contact springs see the move), the travel
+// counters and the step lengths get the fall; a lone floating platelet's velocity and spin,
+// which no force damps, are removed (the fall is its motion).
 void fallFloatingClusters(const Clusters& clusters, const ClusterFallInput& in,
                           std::vector<Vec3>& positions, BodyMotion& motion,
                           std::vector<double>& stepLength);

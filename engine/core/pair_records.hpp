@@ -2,6 +2,8 @@
 // (i, j) order, and what each pair produced in the current step.
 #pragma once
 
+#include <limits>
+
 #include "geometry/prism_distance.hpp"
 #include "geometry/types.hpp"
 #include "physics/pair_interaction.hpp"
@@ -24,6 +26,10 @@ struct PairResult {
   bool interacting = false;  // non-zero DL, vdW or contact force
   bool contact = false;
   bool failed = false;  // the distance could not be computed (GJK/EPA): the step throws
+  // n_z of the unit normal from body 2 towards body 1 where the distance was computed this
+  // step (NaN where only the bound is known), for the fall of floating clusters (clusters.hpp).
+  // A float in what would otherwise be padding: the record's size does not change.
+  float normalZ = std::numeric_limits<float>::quiet_NaN();
   double theta = 0;
   double distanceBound = 0;   // a lower bound on d_n now [nm]
   double stiffness = 0;       // normal stiffness estimate [pN/nm] (PairStepForces)

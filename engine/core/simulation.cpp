@@ -432,6 +432,7 @@ void Simulation::computePairs() {
     rec.travel2 = travel[j];
     rec.known = true;
     out.distanceBound = closest.distance;
+    out.normalZ = static_cast<float>(closest.normal.z());
     if (closest.distance > ip.cutoff && closest.distance > ip.mechanicalGap) {
       rec.history = physics::ContactHistory{};
       continue;

@@ -124,4 +124,20 @@ Wrench doubleLayerBands(const geometry::PairFrame& frame, const geometry::ChordP
   return midPlaneWrench(frame, force, momentX, momentY);
 }
 
+double doubleLayerEnergy(const geometry::PairFrame& frame, const geometry::ChordPieces& pieces,
+                         const DoubleLayerLadder& ladder, double shift) {
+  double energy = 0;
+  for (int q = 0; q < pieces.size; ++q) {
+    const geometry::ChordPiece& piece = pieces.pieces[q];
+    const double d = piece.width();
+    // The same floored separations as doubleLayerExact, so that the two describe one field.
+    const SeparationSegment s = floorSegment(frame.gapAt(piece.xa) + shift, frame.hSlope, d);
+    // int_0^d u^j T_1(h0 + slope u) du, j = 0, 1: the closed form needs T_3, the ladder's top.
+    const std::array<double, 2> m = segmentMoments<1>(ladder, 1, s.start, s.slope, d);
+    const geometry::ChordWeights w = geometry::chordWeights(piece);
+    energy += w.area({m[0], m[1], 0.0});
+  }
+  return energy;
+}
+
 }  // namespace claydem::physics

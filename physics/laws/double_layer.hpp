@@ -56,4 +56,12 @@ Wrench doubleLayerExact(const geometry::PairFrame& frame, const geometry::ChordP
 Wrench doubleLayerBands(const geometry::PairFrame& frame, const geometry::ChordPieces& pieces,
                         int bands, const DoubleLayerLadder& ladder, double shift);
 
+// The Derjaguin free energy of the same overlap [pN nm = zJ]: int_I W(h + shift) dA, with
+// W(h) = T_1(h) = int_h^inf p, the energy per unit area of two parallel plates at
+// separation h. Shifting platelet 1 along z by s adds s to every h over the same I, so
+// -dE/ds is exactly doubleLayerExact's force; sliding or turning changes I and h(x) as well,
+// which the force above leaves out (interaction.colloid_forces: energy_gradient).
+double doubleLayerEnergy(const geometry::PairFrame& frame, const geometry::ChordPieces& pieces,
+                         const DoubleLayerLadder& ladder, double shift);
+
 }  // namespace claydem::physics

@@ -180,42 +180,63 @@ Parallelepiped edgeToFaceCuboid(const geometry::Prism& prism1, const Pose& pose1
   return box;
 }
 
+namespace {
+
+// The box seen from the plane: every rate made >= 0 by reflecting its direction (so that the
+// corner of the reflected box is its lowest point), the steepest direction first.
+struct PreparedBox {
+  double volume = 0;  // |det(e1, e2, e3)| [nm^3]
+  double h0 = 0;      // the lowest point's separation, shifted and floored [nm]
+  std::array<int, kDirections> order = {0, 1, 2};
+  std::array<double, kDirections> sortedRate{};
+  std::array<bool, kDirections> reflected{};
+};
+
+PreparedBox prepareBox(const Parallelepiped& box, const SlabPlane& plane, double shift) {
+  const std::array<Vec3, kDirections> edges = {box.edge1, box.edge2, box.edge3};
+  PreparedBox b;
+  b.volume = std::abs(box.edge1.dot(box.edge2.cross(box.edge3)));
+  std::array<double, kDirections> rate{};
+  b.h0 = plane.distance(box.corner) + shift;
+  for (int i = 0; i < kDirections; ++i) {
+    const double p = plane.normal.dot(edges[i]);
+    b.reflected[i] = p < 0;
+    rate[i] = std::abs(p);
+    if (b.reflected[i]) b.h0 += p;
+  }
+  if (!(b.h0 >= kMinSeparation)) b.h0 = kMinSeparation;  // see kMinSeparation (also catches NaN)
+  std::stable_sort(b.order.begin(), b.order.end(), [&](int i, int j) { return rate[i] > rate[j]; });
+  for (int s = 0; s < kDirections; ++s) b.sortedRate[s] = rate[b.order[s]];
+  return b;
+}
+
+}  // namespace
+
 Wrench parallelepipedAttraction(const Parallelepiped& box, const SlabPlane& plane,
                                 const VanDerWaalsSlabLadder& ladder, double shift) {
   const std::array<Vec3, kDirections> edges = {box.edge1, box.edge2, box.edge3};
   Wrench out;
   out.reference = box.corner;
-  const double volume = std::abs(box.edge1.dot(box.edge2.cross(box.edge3)));  // |det| [nm^3]
-  if (!(volume > 0)) return out;
+  const PreparedBox b = prepareBox(box, plane, shift);
+  if (!(b.volume > 0)) return out;
 
-  // Reflect the directions with p_i < 0 so that the corner is the lowest point.
-  std::array<double, kDirections> rate{};
-  std::array<bool, kDirections> reflected{};
-  double h0 = plane.distance(box.corner) + shift;
-  for (int i = 0; i < kDirections; ++i) {
-    const double p = plane.normal.dot(edges[i]);
-    reflected[i] = p < 0;
-    rate[i] = std::abs(p);
-    if (reflected[i]) h0 += p;
-  }
-  if (!(h0 >= kMinSeparation)) h0 = kMinSeparation;  // see kMinSeparation (also catches NaN)
-
-  // Steepest direction first.
-  std::array<int, kDirections> order = {0, 1, 2};
-  std::stable_sort(order.begin(), order.end(), [&](int i, int j) { return rate[i] > rate[j]; });
-  std::array<double, kDirections> sortedRate{};
-  for (int s = 0; s < kDirections; ++s) sortedRate[s] = rate[order[s]];
-
-  const BoxMoments m = boxMoments(ladder, 0, h0, sortedRate, 0, true);
+  const BoxMoments m = boxMoments(ladder, 0, b.h0, b.sortedRate, 0, true);
   Vec3 firstMoment = Vec3::Zero();  // int (r - corner) f da db dc [pN/nm^2]
   for (int s = 0; s < kDirections; ++s) {
-    const int i = order[s];
-    const double weighted = reflected[i] ? m[0] - m[1 + s] : m[1 + s];  // int u_i f
+    const int i = b.order[s];
+    const double weighted = b.reflected[i] ? m[0] - m[1 + s] : m[1 + s];  // int u_i f
     firstMoment += weighted * edges[i];
   }
-  out.force = -(volume * m[0]) * plane.normal;
-  out.moment = plane.normal.cross(volume * firstMoment);
+  out.force = -(b.volume * m[0]) * plane.normal;
+  out.moment = plane.normal.cross(b.volume * firstMoment);
   return out;
+}
+
+double parallelepipedEnergy(const Parallelepiped& box, const SlabPlane& plane,
+                            const VanDerWaalsSlabLadder& ladder, double shift) {
+  const PreparedBox b = prepareBox(box, plane, shift);
+  if (!(b.volume > 0)) return 0.0;
+  return -b.volume * boxMoments(ladder, 1, b.h0, b.sortedRate, 0, false)[0];
 }
 
 double cuboidFootprintFraction(const Parallelepiped& box, const geometry::Prism& prism2,

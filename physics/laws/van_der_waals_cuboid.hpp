@@ -44,6 +44,13 @@ Parallelepiped edgeToFaceCuboid(const geometry::Prism& prism1, const Pose& pose1
 Wrench parallelepipedAttraction(const Parallelepiped& box, const SlabPlane& plane,
                                 const VanDerWaalsSlabLadder& ladder, double shift);
 
+// The energy of the same parallelepiped in the slab's field [pN nm = zJ]: the integral of
+// u(h + shift) = -T_1(h + shift) over it (the same nested closed forms one level up, T_4 the
+// deepest). Moving the box away from the plane by s adds s to every h, so -dE/ds is exactly
+// parallelepipedAttraction's force.
+double parallelepipedEnergy(const Parallelepiped& box, const SlabPlane& plane,
+                            const VanDerWaalsSlabLadder& ladder, double shift);
+
 // The part of the cuboid that lies over platelet 2's facet (docs/physics.md, "Cuboid
 // footprint"): the area fraction of the near face EABF, projected orthogonally on platelet 2's
 // facet plane, that falls inside platelet 2's polygon, in [0, 1]. SPEC 6's slab 2' is

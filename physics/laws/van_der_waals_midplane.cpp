@@ -179,4 +179,24 @@ Wrench vanDerWaalsBands(const geometry::PairFrame& frame, const geometry::ChordP
   return w;
 }
 
+double vanDerWaalsMidPlaneEnergy(const geometry::PairFrame& frame,
+                                 const geometry::ChordPieces& pieces,
+                                 const VanDerWaalsSlabLadder& ladder, double thickness1,
+                                 double shift) {
+  double energy = 0;
+  for (int q = 0; q < pieces.size; ++q) {
+    const geometry::ChordPiece& piece = pieces.pieces[q];
+    const double d = piece.width();
+    const DistanceProfile D = pieceDistance(frame, piece, shift);
+    // int_0^d u^j T_2(D0 + slope u) du, j = 0, 1, at the near and far facet: the closed form
+    // needs T_4, the ladder's top.
+    const std::array<double, 2> nearM = segmentMoments<1>(ladder, 2, D.start, D.slope, d);
+    const std::array<double, 2> farM =
+        segmentMoments<1>(ladder, 2, D.start + thickness1, D.slope, d);
+    const geometry::ChordWeights w = geometry::chordWeights(piece);
+    energy -= w.area({nearM[0] - farM[0], nearM[1] - farM[1], 0.0}) / frame.cosHalf;
+  }
+  return energy;
+}
+
 }  // namespace claydem::physics

@@ -34,4 +34,16 @@ Wrench vanDerWaalsBands(const geometry::PairFrame& frame, const geometry::ChordP
                         int bands, const VanDerWaalsSlabLadder& ladder, double thickness1,
                         double shift);
 
+// The energy of platelet 1' in the field of slab 2' [pN nm = zJ]: the integral over platelet
+// 1' of u(D) = -T_1(D), the potential per unit volume whose gradient is f (Eq. 8). On the
+// z-line through a point of I, D runs at the rate cos(theta/2) per unit z, so per unit
+// mid-plane area it is -[T_2(D) - T_2(D + t1)] / cos(theta/2). Moving platelet 1 away from
+// the slab along n2 by s adds s to every D over the same I, so -dE/ds is exactly
+// vanDerWaalsExact's force; sliding or turning changes I and D(x) as well, which the force
+// above leaves out (interaction.colloid_forces: energy_gradient).
+double vanDerWaalsMidPlaneEnergy(const geometry::PairFrame& frame,
+                                 const geometry::ChordPieces& pieces,
+                                 const VanDerWaalsSlabLadder& ladder, double thickness1,
+                                 double shift);
+
 }  // namespace claydem::physics

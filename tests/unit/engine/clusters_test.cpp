@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "engine/checkpoint/byte_stream.hpp"
 #include "engine/core/rest_criteria.hpp"
@@ -224,6 +225,67 @@ TEST(ClusterFall, AFlocLandsOnAPlateletOnTheFloor) {
   EXPECT_LT(lowestPoint(sim, 1), kDm + kThickness + 10.0) << "it came down to the base";
   EXPECT_GT(lowestPoint(sim, 1), kDm + kThickness) << "on top of it, not through it";
   EXPECT_LT(deepest, 0.1) << "nm: no hammer blow";
+}
+
+// A flat octagon lying on the floor and another level with it, `height` above the floor, their
+// facing edges `gap` apart: side by side the two do not interact (their facets' projections do
+// not overlap, and no part of either is within d_m of the other), so the second falls alone.
+Configuration besideANeighbour(double height, double gap) {
+  Configuration c;
+  const double apothem = 475.68284600108848 * std::cos(std::numbers::pi / 8);  // [nm]
+  const Vec3 across(std::cos(std::numbers::pi / 8), std::sin(std::numbers::pi / 8), 0.0);
+  const Vec3 base(1500.0, 1500.0, kDm + 0.5 * kThickness);
+  for (const Vec3& x :
+       {base, Vec3(base + (2 * apothem + gap) * across + Vec3(0, 0, height - kDm))}) {
+    c.templateIds.push_back(kOctagon);
+    c.positions.push_back(x);
+    c.orientations.push_back(Quat::Identity());
+  }
+  c.box.lower = Vec3::Zero();
+  c.box.upper = Vec3(4000.0, 4000.0, 4000.0);
+  return c;
+}
+
+// A neighbour beside a falling platelet does not bound its fall, one below it does: the
+// distance to it, as the platelet falls, stays above its tangent gap - n_z t (convexity), and
+// n_z = 0 here. Before, every neighbour within reach bounded the fall by its distance, and a
+// platelet 0.95 nm beside another fell by half of the 0.05 nm beyond d_m per step.
+TEST(ClusterFall, ANeighbourBesideTheFallDoesNotHoldItUp) {
+  const std::vector<geometry::Prism> prisms = geometry::paperTemplates();
+  Simulation sim(prisms, besideANeighbour(20.0, 0.95), colloids(true));
+  sim.step();
+  ASSERT_EQ(sim.stats().unsupportedBodies, 1) << "it is falling, alone";
+  ASSERT_FALSE(sim.pairResults().empty());
+  EXPECT_FALSE(sim.pairResults()[0].interacting) << "not linked to the one beside it";
+  long long landed = -1;
+  for (long long s = 2; s <= 200 && landed < 0; ++s) {
+    sim.step();
+    if (sim.stats().unsupportedBodies == 0) landed = s;
+  }
+  EXPECT_GT(landed, 0) << "still falling after 200 steps, " << lowestPoint(sim, 1) << " nm up";
+  EXPECT_GT(lowestPoint(sim, 1), kDm - 1e-6) << "not into the floor";
+  EXPECT_LT(lowestPoint(sim, 1), kDm + 1e-6);
+}
+
+// The fall is a floating cluster's rigid motion; a velocity of that mode left over from the
+// relaxation is removed, not kept to coast on. Measured on the quick scenario before: lone
+// platelets within reach of a neighbour (so made heavy by the contact about to form) coasted at
+// a constant 5.8e-8 nm/ns, 2.6e-3 nm per step, for 15,000 steps, upwards against their weight,
+// and hovered above the floor while the fall kept halving their clearance.
+TEST(ClusterFall, AFloatingPlateletDoesNotCoastUpwards) {
+  const std::vector<geometry::Prism> prisms = geometry::paperTemplates();
+  Simulation sim(prisms, besideANeighbour(20.0, 0.95), colloids(true));
+  sim.velocities()[1] = Vec3(0, 0, 5.8e-8);  // [nm/ns]
+  const double start = lowestPoint(sim, 1);
+  sim.step();
+  EXPECT_LT(lowestPoint(sim, 1), start) << "the first step already falls";
+  EXPECT_EQ(sim.velocities()[1].z(), 0.0) << "no velocity of the fall's mode is kept";
+  long long landed = -1;
+  for (long long s = 2; s <= 200 && landed < 0; ++s) {
+    sim.step();
+    if (sim.stats().unsupportedBodies == 0) landed = s;
+  }
+  EXPECT_GT(landed, 0) << "still up after 200 steps, " << lowestPoint(sim, 1) << " nm";
 }
 
 std::string savedState(const Simulation& sim) {

@@ -156,6 +156,7 @@ TEST(ConfigSections, DescriptionOfTheDefaults) {
             "skip_vdw_between: never\n"
             "parallel_tolerance: 0.5 deg\n"
             "dlvo_scale: 1\n"
+            "colloid_forces: printed\n"
             "contact:\n"
             "  modulus: 10 MPa\n"
             "  stiffness_ratio: 2\n"

@@ -497,6 +497,23 @@ TEST_F(ScenarioFile, DlvoScaleIsANonNegativeNumber) {
       << errors;
 }
 
+// colloid_forces: printed (default) or energy_gradient, which needs the exact integrals; an
+// unknown word and the band sums are refused at the key.
+TEST_F(ScenarioFile, ColloidForcesArePrintedOrTheEnergyGradient) {
+  EXPECT_EQ(load("medium: {}\n")->interaction.colloidForces, physics::ColloidForces::Printed);
+  const std::optional<ScenarioConfig> energy =
+      load("interaction: {colloid_forces: energy_gradient}\n");
+  ASSERT_TRUE(energy.has_value()) << errors;
+  EXPECT_EQ(energy->interaction.colloidForces, physics::ColloidForces::EnergyGradient);
+  EXPECT_FALSE(load("interaction: {colloid_forces: gradient}\n"));
+  EXPECT_NE(errors.find("s.yaml:1:31: interaction.colloid_forces:"), std::string::npos) << errors;
+  EXPECT_FALSE(load("interaction:\n  integration: bands\n  colloid_forces: energy_gradient\n"));
+  EXPECT_NE(errors.find("s.yaml:3:19: interaction.colloid_forces: energy_gradient needs "
+                        "integration: exact"),
+            std::string::npos)
+      << errors;
+}
+
 // box.lateral: walls (default) or periodic; a periodic cell narrower than the width rule
 // (engine/assembly/configuration.hpp: 4 R_b + 2 cut-off + 4 skin, ~2.2 um for the paper's
 // templates) is refused at the key, whether the width is given or automatic (3.8 um here).

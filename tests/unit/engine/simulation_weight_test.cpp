@@ -143,22 +143,36 @@ TEST(SimulationWeight, APlateletOverhangingARimWithColloidalForcesComesToRest) {
 // A platelet standing upright 1.5 nm beside a flat neighbour's rim, 60 nm above its top,
 // falls past the rim (the neighbour's spring is not counted before they touch, so it is not
 // held back) and comes to rest on the floor or against the neighbour.
-TEST(SimulationWeight, DISABLED_APlateletFallingPastARimLands) {
-  const std::vector<geometry::Prism> prisms = geometry::paperTemplates();
+Configuration besideARim(const std::vector<geometry::Prism>& prisms) {
   const Quat upright(Eigen::AngleAxisd(0.5 * M_PI, Vec3::UnitY()));  // normal along x
   // The lower platelet's rim: the octagon's inradius from its centroid along x.
   double rim = 0;
   for (const Vec3& v : prisms[kOctagon].vertices()) rim = std::max(rim, v.x());
-  for (const bool colloids : {false, true}) {
-    Simulation sim(prisms,
-                   place(prisms, {{Quat::Identity(), Vec3(2000, 2000, 0), kDm},
-                                  {upright, Vec3(2000 + rim + 20.0 + 1.5, 2000, 0), 100.0}}),
-                   params(colloids));
-    const long long steps = relax(sim, 40000);
-    ASSERT_GT(steps, 0) << (colloids ? "with" : "without") << " colloids: " << verdict(sim);
-    EXPECT_EQ(sim.stats().unsupportedBodies, 0);
-    EXPECT_LT(lowestPoint(sim, 1), 100.0 - 1.0) << "it fell";
-  }
+  return place(prisms, {{Quat::Identity(), Vec3(2000, 2000, 0), kDm},
+                        {upright, Vec3(2000 + rim + 20.0 + 1.5, 2000, 0), 100.0}});
+}
+
+// Without the colloidal forces it lands on the floor within 50 steps (the fall of floating
+// platelets, engine/core/clusters.hpp; disabled with the case below until that was measured).
+void expectItFallsPastTheRimAndRests(bool colloids) {
+  const std::vector<geometry::Prism> prisms = geometry::paperTemplates();
+  Simulation sim(prisms, besideARim(prisms), params(colloids));
+  const long long steps = relax(sim, 40000);
+  ASSERT_GT(steps, 0) << verdict(sim);
+  EXPECT_EQ(sim.stats().unsupportedBodies, 0);
+  EXPECT_LT(lowestPoint(sim, 1), 100.0 - 1.0) << "it fell";
+}
+
+TEST(SimulationWeight, APlateletFallingPastARimLands) { expectItFallsPastTheRimAndRests(false); }
+
+// With them it falls past the rim and then hangs on it by its face, 38 nm above the floor,
+// tipping about the rim under a moment of ~1 pN nm that its inertia, scaled by the contact's
+// K_n, turns into a turn of ~1e-9 rad per step (the soft mode of "What is left" in
+// docs/engine.md); and the two bodies' force scale is the contact's 0.4 pN, against which
+// that residue is a mean ratio of 2e-3 after 40,000 steps (the same with
+// colloid_forces: energy_gradient).
+TEST(SimulationWeight, DISABLED_APlateletFallingPastARimWithColloidalForcesLands) {
+  expectItFallsPastTheRimAndRests(true);
 }
 
 // A falling platelet blocks rest (unsupported, moving); once it has landed the bed rests.
