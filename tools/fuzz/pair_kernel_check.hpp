@@ -230,11 +230,17 @@ inline void checkForces(const physics::PairForces& f, const Pose& pose1, const P
     if (w->force.norm() > 0) lever = std::max(lever, 1 + w->reference.norm() + leverScale);
   }
   const double momentScale = std::max(scale, parts);
+  // Each part's couple enters both bodies' torques, M + (r - c1) x F and -(M + (r - c2) x F),
+  // whose sum keeps the rounding of M: a fuzzed rolling friction gave a rolling couple of
+  // 1.1e12 pN nm beside a contact force of 0.95 pN, balanced to 4e-5 pN nm (fuzz finding 7).
+  double couples = 0;
+  for (const physics::Wrench* w : {&f.doubleLayer, &f.vanDerWaals, &f.mechanical})
+    couples += w->moment.norm();
   std::ostringstream moment;
   moment.precision(17);
   moment << tag << "moment balance off by " << angular.norm() << " for force scale " << scale
          << " (parts " << parts << ") and lever " << lever;
-  v.require(angular.norm() <= 1e-9 * momentScale * lever, moment.str());
+  v.require(angular.norm() <= 1e-9 * momentScale * lever + 1e-12 * couples, moment.str());
 }
 
 inline std::string stiffnessMessage(const char* which, double stiffness, double distance,
