@@ -1,6 +1,7 @@
 #include "physics/pair_interaction.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -193,27 +194,42 @@ struct ColloidWrenches {
   Wrench doubleLayer, vanDerWaals;  // on platelet 1, moments about its centroid
 };
 
-// The derivative of E along one rigid motion from the energies at -step, 0 and +step: the
-// central difference. The energy of a fixed scheme is continuous (I, the cuboid and its
-// footprint change continuously with the pose), with kinks where I gains or loses a vertex,
-// across which the central difference is the mean of the one-sided slopes. Should a step still
-// straddle a jump (the facing facets chosen afresh, a separation floored), the second
-// difference, ~(kappa step)^2 E ~ 1e-8 E where E is smooth, exceeds 1e-3 E, and the smaller
-// one-sided slope is kept instead of a spike of jump / step.
-double slopeAlong(double minus, double centre, double plus, double step) {
-  const double forward = (plus - centre) / step, backward = (centre - minus) / step;
-  const double scale = std::max({std::abs(minus), std::abs(centre), std::abs(plus)});
-  if (std::abs(plus - 2.0 * centre + minus) <= 1e-3 * scale) return 0.5 * (forward + backward);
+// The derivative of E along one rigid motion from its energies at -2 step .. +2 step, the
+// five-point central difference (truncation ~(kappa step)^4 / 30 of the force). The energy of a
+// fixed scheme is continuous (I, the cuboid and its footprint change continuously with the
+// pose), with kinks where I gains or loses a vertex or two edges run parallel: there the force
+// of the Derjaguin energy jumps by W(h) times an edge's length (two platelets in register sit
+// in such a cusp: PairEnergyGradient.SquaresInRegisterSitInACusp), and the stencil spreads the
+// jump over +-2 step, a stiffness of ~jump / (4 step). Should the stencil straddle a jump of the
+// energy itself (the facing facets chosen afresh, a separation floored), a second difference,
+// ~(2 kappa step)^2 E ~ 2e-4 E where E is smooth (van der Waals at 1 nm: ~6e-4 E), exceeds
+// 1e-3 E, and the smaller one-sided slope over one step is kept instead of a spike of jump /
+// step.
+double slopeAlong(const std::array<double, 5>& e, double step) {
+  // e: the energies at -2, -1, 0, +1, +2 steps.
+  const double scale =
+      std::max({std::abs(e[0]), std::abs(e[1]), std::abs(e[2]), std::abs(e[3]), std::abs(e[4])});
+  const bool smooth = std::abs(e[3] - 2.0 * e[2] + e[1]) <= 1e-3 * scale &&
+                      std::abs(e[4] - 2.0 * e[2] + e[0]) <= 1e-3 * scale;
+  if (smooth) return (e[0] - 8.0 * e[1] + 8.0 * e[3] - e[4]) / (12.0 * step);
+  const double forward = (e[3] - e[2]) / step, backward = (e[2] - e[1]) / step;
   return std::abs(forward) < std::abs(backward) ? forward : backward;
 }
 
-// Translation step [nm]: the double layer's tabulated tails carry ~1e-11 relative errors, so
-// the gradient errs by ~1e-11 E / step ~ 1e-7 of the force (E ~ F / kappa), and the central
-// difference by ~(kappa step)^2 / 6 ~ 1e-9. Turns move no point by more than this step.
-constexpr double kEnergyStep = 1e-4;
+// Translation step [nm]. It sets how far a kink of the energy is spread (above): at 1e-4 nm,
+// the first version, an edge-aligned face-to-face bond of the quick scenario's sediment (a jump
+// of ~150 pN) was 10x stiffer over its +-1e-4 nm than the relaxation's mass allows, and the
+// pair chattered across its cusp by 4e-4 nm every step with ~70 pN unbalanced (docs/engine.md,
+// "What the sediment's residual is made of"); at 5e-3 nm, 150 times below the Debye length of
+// sea water (0.76 nm) and far below the Derjaguin approximation's resolution of an edge, the
+// cusp is resolved. Errors: the truncation ~(kappa step)^4 / 30 ~ 1e-11 for the double layer,
+// ~(5 step / h)^4 / 30 ~ 1e-8 for van der Waals at h = 1 nm; the double layer's tabulated tails
+// carry ~1e-11 relative errors, ~2e-9 of the force after dividing by the step (E ~ F / kappa).
+// Turns move no point by more than this step.
+constexpr double kEnergyStep = 5e-3;
 
 // Minus the gradient of the scheme's energies over platelet 1's translations and its turns
-// about its centroid, by central differences: 13 energy evaluations per pair.
+// about its centroid, by five-point central differences: 25 energy evaluations per pair.
 ColloidWrenches energyGradient(const PlacedPrism& platelet1, const PlacedPrism& platelet2,
                                const Medium& medium, const ColloidScheme& scheme) {
   const geometry::Prism& prism1 = *platelet1.prism;
@@ -225,26 +241,30 @@ ColloidWrenches energyGradient(const PlacedPrism& platelet1, const PlacedPrism& 
   out.vanDerWaals = zeroWrench(pose.position);
   for (int k = 0; k < 6; ++k) {
     const Vec3 axis = Vec3::Unit(k % 3);
-    Pose plus = pose, minus = pose;
-    double step = kEnergyStep;
-    if (k < 3) {
-      plus.position += kEnergyStep * axis;
-      minus.position -= kEnergyStep * axis;
-    } else {
-      step = turn;
-      plus.orientation = (Quat(Eigen::AngleAxisd(turn, axis)) * pose.orientation).normalized();
-      minus.orientation = (Quat(Eigen::AngleAxisd(-turn, axis)) * pose.orientation).normalized();
+    const double step = k < 3 ? kEnergyStep : turn;
+    std::array<double, 5> dl{}, vdw{};
+    dl[2] = e0.doubleLayer;
+    vdw[2] = e0.vanDerWaals;
+    for (const int m : {-2, -1, 1, 2}) {
+      Pose moved = pose;
+      if (k < 3) {
+        moved.position += (m * kEnergyStep) * axis;
+      } else {
+        moved.orientation =
+            (Quat(Eigen::AngleAxisd(m * turn, axis)) * pose.orientation).normalized();
+      }
+      const ColloidEnergy e = colloidEnergy(prism1, moved, platelet2, medium, scheme);
+      dl[static_cast<std::size_t>(m + 2)] = e.doubleLayer;
+      vdw[static_cast<std::size_t>(m + 2)] = e.vanDerWaals;
     }
-    const ColloidEnergy ep = colloidEnergy(prism1, plus, platelet2, medium, scheme);
-    const ColloidEnergy em = colloidEnergy(prism1, minus, platelet2, medium, scheme);
-    const double dl = -slopeAlong(em.doubleLayer, e0.doubleLayer, ep.doubleLayer, step);
-    const double vdw = -slopeAlong(em.vanDerWaals, e0.vanDerWaals, ep.vanDerWaals, step);
+    const double fdl = -slopeAlong(dl, step);
+    const double fvdw = -slopeAlong(vdw, step);
     if (k < 3) {
-      out.doubleLayer.force[k] = dl;
-      out.vanDerWaals.force[k] = vdw;
+      out.doubleLayer.force[k] = fdl;
+      out.vanDerWaals.force[k] = fvdw;
     } else {
-      out.doubleLayer.moment[k - 3] = dl;
-      out.vanDerWaals.moment[k - 3] = vdw;
+      out.doubleLayer.moment[k - 3] = fdl;
+      out.vanDerWaals.moment[k - 3] = fvdw;
     }
   }
   return out;

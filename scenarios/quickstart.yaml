@@ -26,9 +26,9 @@ compression:
   control: stress
   levels: {from: 1 kPa, to: 1 MPa, per_decade: 4}
   # A level ends as soon as it is at rest (SPEC 10); this is the safety net. On 2026-12-25
-  # the 1 MPa level of seed 1 came to rest within it (after 22,000 steps; three and one of the
-  # five levels from 100 kPa to 1 MPa for seeds 2 and 3); the levels from 56 kPa up hold their
-  # load but still creep by more than 1 pm per step, and below that the gel is still
-  # collapsing under its load when the budget ends (docs/engine.md, "Relaxation"). Those
+  # (later) the 100 kPa, 316 kPa and 1 MPa levels of seed 1 came to rest within it (one and four
+  # of the five levels from 100 kPa to 1 MPa for seeds 2 and 3); the levels from 56 kPa up hold
+  # their load but the others still creep by more than 1 pm per step, and below that the gel is
+  # still collapsing under its load when the budget ends (docs/engine.md, "Relaxation"). Those
   # levels say so.
   max_steps_per_level: 40000

@@ -120,7 +120,13 @@ void fallFloatingClusters(const Clusters& clusters, const ClusterFallInput& in,
     const std::size_t r = static_cast<std::size_t>(clusters.root[i]);
     if (clusters.carried[r]) continue;
     stepped[r] = std::max(stepped[r], in.stepLength[i]);
-    clearance[r] = std::min(clearance[r], in.wallOut.gap(i, Wall::Floor) - in.stepLength[i]);
+    // What the step just taken can have closed of the floor's gap: no point drops by more than
+    // the centroid's drop plus |dtheta| R_b (|(R - I) r| <= |dtheta| |r|). The whole step
+    // length instead held a platelet drifting sideways above the floor for good.
+    const double radius = in.library[in.templateIds[i]].boundingRadius;
+    const double drop =
+        std::max(-motion.lastDisplacement[i].z(), 0.0) + motion.lastRotation[i].norm() * radius;
+    clearance[r] = std::min(clearance[r], in.wallOut.gap(i, Wall::Floor) - drop);
   }
   for (std::size_t k = 0; k < in.pairs.size(); ++k) {
     const std::size_t a = static_cast<std::size_t>(in.pairs[k].body1);

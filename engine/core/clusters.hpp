@@ -79,8 +79,9 @@ struct ClusterFallInput {
 
 // Moves every floating cluster down (along -z) as a rigid body, after the relaxation's step:
 // by 0.5 max(c - d_m, 0) + W / K_n, at most the free step, where c is the cluster's
-// clearance (the least of its platelets' gaps to the floor and of what its pairs to platelets
-// of other clusters allow, each less what the step just taken moved its two ends) and W / K_n
+// clearance (the least of its platelets' gaps to the floor, each less what the step just taken
+// can have dropped a point of it, -dz + |dtheta| R_b, and of what its pairs to platelets of
+// other clusters allow, each less the step lengths of its two ends) and W / K_n
 // the overlap at which a contact carries the cluster's weight W. A pair whose distance d was
 // computed this step allows a fall of (d - d_m) / n_z (n the unit normal from the other
 // platelet towards the falling one: the distance stays above its tangent as one convex body

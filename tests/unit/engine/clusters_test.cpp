@@ -288,6 +288,39 @@ TEST(ClusterFall, AFloatingPlateletDoesNotCoastUpwards) {
   EXPECT_GT(landed, 0) << "still up after 200 steps, " << lowestPoint(sim, 1) << " nm";
 }
 
+// A platelet drifting sideways just above the floor lands: only a step's drop can close the
+// floor's gap, at most -dz + |dtheta| R_b for a body whose centroid moved by dz and that turned
+// by dtheta. Before, the fall's clearance was the gap less the whole step, so a bonded gel whose
+// lowest platelet drifted sideways by 7e-5 nm per step, a drift that nothing damps (local
+// damping scales with |F|, and in a balanced floc |F| is small), hovered 1e-6 to 1.4e-4 nm
+// beyond d_m for good and counted as unsupported (the quick scenario's sediment, docs/engine.md
+// "What the sediment's residual is made of"). Here the drift is imposed at every step.
+TEST(ClusterFall, APlateletDriftingSidewaysLandsOnTheFloor) {
+  const std::vector<geometry::Prism> prisms = geometry::paperTemplates();
+  Configuration c;
+  c.templateIds = {kOctagon};
+  c.positions = {Vec3(2000.0, 2000.0, kDm + 1e-3 + 0.5 * kThickness)};
+  c.orientations = {Quat::Identity()};
+  c.box.lower = Vec3::Zero();
+  c.box.upper = Vec3(4000.0, 4000.0, 4000.0);
+  // As the scenarios: the floor within two in-contact steps counts its K_n in the platelet's
+  // mass, so that its weight alone moves it by ~1e-9 nm per step and only the fall lands it.
+  SimulationParams params = colloids(true);
+  params.integrator.nearStepFraction = 1.0;
+  Simulation sim(prisms, c, params);
+  const double drift = 2e-3 / sim.timeStep();  // 2e-3 nm per step [nm/ns]
+  long long landed = -1;
+  for (long long s = 1; s <= 200 && landed < 0; ++s) {
+    sim.velocities()[0] = Vec3(drift, 0, 0);
+    sim.step();
+    if (sim.stats().unsupportedBodies == 0) landed = s;
+  }
+  EXPECT_GT(landed, 0) << "still hovering after 200 steps, " << lowestPoint(sim, 0) - kDm
+                       << " nm beyond d_m";
+  EXPECT_GT(lowestPoint(sim, 0), kDm - 1e-6) << "not into the floor";
+  EXPECT_LT(lowestPoint(sim, 0), kDm + 1e-6);
+}
+
 std::string savedState(const Simulation& sim) {
   checkpoint::ByteWriter out;
   sim.saveState(out);

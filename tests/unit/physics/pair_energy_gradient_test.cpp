@@ -5,6 +5,8 @@
 //     platelet tilted over a large one, the edge-to-face cuboid);
 //   - sliding two parallel squares changes I by an edge's length per nanometre, so the sliding
 //     force is the energy per area times that length (-W(h) dA/dx), which the printed law lacks;
+//   - two squares in register sit in a cusp of the energy, which the stencil spreads over
+//     +-1e-2 nm;
 //   - the field has a potential: no work round closed loops, where the printed law does work;
 //   - action and reaction, and the moments that conserve angular momentum.
 #include <gtest/gtest.h>
@@ -127,6 +129,40 @@ TEST(PairEnergyGradient, SlidingParallelSquaresGetTheEnergyPerAreaTimesTheEdge) 
                   1e-6 * a.vanDerWaals.force.norm())
           << where;
     }
+  }
+}
+
+TEST(PairEnergyGradient, SquaresInRegisterSitInACusp) {
+  // Two equal squares in register: sliding either way by |dx| shrinks I to (500 - |dx|) x
+  // 500 nm, so the energy is V-shaped in dx, E = E0 - 500 W_net |dx| (W_net the energy per
+  // area, double layer plus van der Waals), and the sliding force jumps from -500 W_net to
+  // +500 W_net across the register however small the slide: a minimum of the energy (for
+  // W_net < 0, a bond) at which the force does not vanish on either side. Sharp polygons make
+  // it (the Derjaguin energy has no edge fringe); equal or edge-aligned platelets bonded face to
+  // face, which the energy's in-plane torque turns into register, sit in it (traced in the quick
+  // scenario's sediment, docs/engine.md "What the sediment's residual is made of"). The
+  // five-point difference spreads the jump over +-2 steps (1e-2 nm) and is exact beyond.
+  const Pair pair(500, 500);
+  const DoubleLayerLadder dl(pair.medium);
+  const VanDerWaalsSlabLadder vdw(pair.medium.params().hamaker, kThick);
+  for (const double gap : {2.0, 4.5}) {
+    const double wNet = dl.value(1, gap) - (vdw.value(2, gap) - vdw.value(2, gap + kThick));
+    for (const double dx : {0.05, 1.0}) {
+      const std::string where = "gap " + std::to_string(gap) + ", |dx| " + std::to_string(dx);
+      const PairForces right = pair.gradient(tilted(pair.p1, 0.0, gap, dx, 0));
+      const PairForces left = pair.gradient(tilted(pair.p1, 0.0, gap, -dx, 0));
+      EXPECT_NEAR(right.force1.x(), 500.0 * wNet, 1e-5 * 500.0 * std::abs(wNet)) << where;
+      EXPECT_NEAR(left.force1.x(), -500.0 * wNet, 1e-5 * 500.0 * std::abs(wNet)) << where;
+    }
+    // In register the central difference is the mean of the two slopes: no sliding force.
+    const PairForces at = pair.gradient(tilted(pair.p1, 0.0, gap, 0, 0));
+    EXPECT_LE(std::abs(at.force1.x()), 1e-6 * 500.0 * std::abs(wNet)) << "gap " << gap;
+    // Within the stencil the jump is spread: 2.5e-3 nm off register the five points over
+    // +-1e-2 nm give 7/12 of the slope (a spring of ~jump / (4 step)), where the first
+    // version's three points over +-1e-4 nm gave all of it (a spring 100 times stiffer).
+    const PairForces near = pair.gradient(tilted(pair.p1, 0.0, gap, 2.5e-3, 0));
+    EXPECT_NEAR(near.force1.x(), 7.0 / 12.0 * 500.0 * wNet, 1e-3 * 500.0 * std::abs(wNet))
+        << "gap " << gap;
   }
 }
 
