@@ -21,13 +21,16 @@ run_asan() {
   cmake --build "$dir" -j "$jobs"
   # detect_leaks: a leak fails the test too. Left out: PlotRun.SyntheticCurve, which only
   # tests the Python plotting script (no C++), and CliRunCompression, a 60000-step physics
-  # run that exceeds ctest's 300 s limit under ASan (it runs in the normal suite; the same
-  # engine, protocol and output code runs under ASan in the other CliRun*, CliResume*,
-  # Checkpoint* and Simulation* tests), and SweepSlurm, which starts a Slurm cluster (the
-  # sweep's own code, task mode included, runs under ASan in CliSweep).
+  # run that exceeds ctest's 300 s limit under ASan, and CliRunNoAttraction, a 25,750-step
+  # centrifuged pile that took 100-230 s under ASan and timed out twice (the second time after
+  # the cluster fall's floor bound of 2026-12-25 lengthened its path from 18,550 steps); both
+  # run in the normal suite, and the same engine, protocol and output code runs under ASan in
+  # the other CliRun*, CliResume*, Checkpoint* and Simulation* tests; and SweepSlurm, which
+  # starts a Slurm cluster (the sweep's own code, task mode included, runs under ASan in
+  # CliSweep).
   ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:detect_stack_use_after_return=1:strict_string_checks=1:check_initialization_order=1" \
     UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1" \
-    ctest --test-dir "$dir" --output-on-failure -j "$jobs" -E '^(PlotRun\.|PlotSweep\.|CliRunCompression\.|SweepSlurm\.)'
+    ctest --test-dir "$dir" --output-on-failure -j "$jobs" -E '^(PlotRun\.|PlotSweep\.|CliRunCompression\.|CliRunNoAttraction\.|SweepSlurm\.)'
 }
 
 run_tsan() {

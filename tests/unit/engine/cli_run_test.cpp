@@ -216,8 +216,9 @@ TEST(CliRunCompression, VoidRatioFallsWhileCoordinationAndFabricRise) {
 // Without the colloidal forces a bed must settle as a jammed pile at rest (issue "Every
 // recorded state at rest", item 4): the mechanical floor every DLVO result is read against.
 // The 40 platelets of tests/support/run/no-attraction.yaml (dlvo_scale 0) settle in a centrifuge
-// (1e8 g; why, in that file) and meet SPEC 10's criteria within the budget (measured: after
-// 17350 of 60000 steps, e = 5.71, C_N = 3.8, every platelet supported); a hit-and-stick bed of
+// (1e8 g; why, in that file) and meet SPEC 10's criteria within the budget (measured on
+// 2026-12-25: after 25,750 of 60,000 steps, e = 5.56, C_N = 3.8, every platelet supported; 18,550
+// steps, e = 5.68, C_N = 3.9 before the cluster fall's floor bound); a hit-and-stick bed of
 // these platelets has C_N ~ 2 and e ~ 16, as has the same bed under 1 g, frozen by its scaled
 // masses.
 TEST(CliRunNoAttraction, ACentrifugedBedWithoutColloidalForcesRestsAsAJammedPile) {
