@@ -248,10 +248,10 @@ ColloidWrenches energyGradient(const PlacedPrism& platelet1, const PlacedPrism& 
     for (const int m : {-2, -1, 1, 2}) {
       Pose moved = pose;
       if (k < 3) {
-        moved.position += (m * kEnergyStep) * axis;
+        moved.position += (m * step) * axis;
       } else {
         moved.orientation =
-            (Quat(Eigen::AngleAxisd(m * turn, axis)) * pose.orientation).normalized();
+            (Quat(Eigen::AngleAxisd(m * step, axis)) * pose.orientation).normalized();
       }
       const ColloidEnergy e = colloidEnergy(prism1, moved, platelet2, medium, scheme);
       dl[static_cast<std::size_t>(m + 2)] = e.doubleLayer;

@@ -224,18 +224,16 @@ inline void checkForces(const physics::PairForces& f, const Pose& pose1, const P
   // contact region of prisms inflated by d_m / 2 = 1.6e11 nm had its centroid 2e9 nm away:
   // fuzz finding 6), and with the parts, which can nearly cancel in the total.
   double lever = 1 + pose1.position.norm() + pose2.position.norm() + leverScale;
-  double parts = 0;
-  for (const physics::Wrench* w : {&f.doubleLayer, &f.vanDerWaals, &f.mechanical}) {
-    parts += 2 * w->force.norm();
-    if (w->force.norm() > 0) lever = std::max(lever, 1 + w->reference.norm() + leverScale);
-  }
-  const double momentScale = std::max(scale, parts);
   // Each part's couple enters both bodies' torques, M + (r - c1) x F and -(M + (r - c2) x F),
   // whose sum keeps the rounding of M: a fuzzed rolling friction gave a rolling couple of
   // 1.1e12 pN nm beside a contact force of 0.95 pN, balanced to 4e-5 pN nm (fuzz finding 7).
-  double couples = 0;
-  for (const physics::Wrench* w : {&f.doubleLayer, &f.vanDerWaals, &f.mechanical})
+  double parts = 0, couples = 0;
+  for (const physics::Wrench* w : {&f.doubleLayer, &f.vanDerWaals, &f.mechanical}) {
+    parts += 2 * w->force.norm();
     couples += w->moment.norm();
+    if (w->force.norm() > 0) lever = std::max(lever, 1 + w->reference.norm() + leverScale);
+  }
+  const double momentScale = std::max(scale, parts);
   std::ostringstream moment;
   moment.precision(17);
   moment << tag << "moment balance off by " << angular.norm() << " for force scale " << scale

@@ -46,8 +46,12 @@ TEST(FuzzRegressionKernels, SeedPlacementsHoldAndReachTheLaws) {
     perpendicular += reach.evaluated && std::abs(reach.theta - std::numbers::pi / 2) < 1e-12;
     const std::string name = seed.stem().string();
     // d_m and the cut-off are encoded as 16-bit log-scale fractions: within 1e-4 relative.
-    if (name == "parallel_at_contact") EXPECT_NEAR(reach.distance, 0.9, 1e-4);
-    if (name == "parallel_at_cutoff") EXPECT_NEAR(reach.distance, 10.0, 1e-3);
+    if (name == "parallel_at_contact") {
+      EXPECT_NEAR(reach.distance, 0.9, 1e-4);
+    }
+    if (name == "parallel_at_cutoff") {
+      EXPECT_NEAR(reach.distance, 10.0, 1e-3);
+    }
   }
   EXPECT_EQ(evaluated, 10);
   EXPECT_GE(overlaps, 2);  // parallel_overlap, same_centroid
